@@ -1,0 +1,382 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "siloFlowModel.H"
+#include "checkedEntries.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::wordList Foam::siloFlowModel::presets
+({
+    "cylinderBottomDisk",
+    "cylinderLateralDisk",
+    "cylinderLateralSlot",
+    "boxBottomSlot",
+    "boxLateralSlot"
+});
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::dictionary Foam::siloFlowModel::presetDict
+(
+    const word& name,
+    const dictionary& context
+)
+{
+    dictionary p;
+    p.add("silo", name);
+
+    // Table I of Zhou et al. (2019); geometry of Figs. 2, 7 and 9
+    if (name == "cylinderBottomDisk")
+    {
+        p.add("orifice", word("bottom"));
+        p.add("orificeShape", word("disk"));
+        p.add("L", 0.06); p.add("D", 0.01);
+        p.add("C0", 0.69); p.add("beta", 0.08); p.add("alphaD", 0.81);
+        p.add("lambda", 1.0); p.add("xiPhi", 0.83);
+    }
+    else if (name == "cylinderLateralDisk")
+    {
+        // Table I gives no xi_phi for this row (no air data): 1 is assumed
+        p.add("orifice", word("lateral"));
+        p.add("orificeShape", word("disk"));
+        p.add("L", 0.04); p.add("D", 0.02);
+        p.add("C0l", 0.36); p.add("beta", 0.08); p.add("alphaD", 0.82);
+        p.add("lambda", 0.27); p.add("xiPhi", 1.0);
+    }
+    else if (name == "cylinderLateralSlot")
+    {
+        p.add("orifice", word("lateral"));
+        p.add("orificeShape", word("slot"));
+        p.add("L", 0.06); p.add("D", 0.02); p.add("W", 0.01);
+        p.add("C0l", 0.49); p.add("beta", 0.07); p.add("alphaD", 0.45);
+        p.add("alphaW", 0.59); p.add("gamma2", 1.13);
+        p.add("lambda", 0.27); p.add("xiPhi", 0.96);
+    }
+    else if (name == "boxBottomSlot")
+    {
+        p.add("orifice", word("bottom"));
+        p.add("orificeShape", word("slot"));
+        p.add("L", 0.06); p.add("D", 0.01); p.add("W", 0.0035);
+        p.add("C0", 0.86); p.add("beta", 0.08); p.add("alphaD", 0.81);
+        p.add("lambda", 1.0); p.add("xiPhi", 1.0);
+    }
+    else if (name == "boxLateralSlot")
+    {
+        // Table I: G_D ~ 1 for this silo (no alpha_D)
+        p.add("orifice", word("lateral"));
+        p.add("orificeShape", word("slot"));
+        p.add("L", 0.06); p.add("D", 0.01); p.add("W", 0.0035);
+        p.add("C0l", 0.41); p.add("beta", 0.19); p.add("alphaD", 0.0);
+        p.add("alphaW", 0.64); p.add("gamma2", 0.56);
+        p.add("lambda", 0.23); p.add("xiPhi", 1.0);
+    }
+    else
+    {
+        FatalIOErrorInFunction(context)
+            << "Unknown silo preset 'silo " << name << "' in "
+            << context.name() << nl << "Valid presets: "
+            << flatOutput(presets) << exit(FatalIOError);
+    }
+
+    return p;
+}
+
+
+// * * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+scalar getPos(const dictionary& d, const word& k)
+{
+    return checkedEntries::get(d, k, dimless, checkedEntries::positive())
+        .value();
+}
+
+scalar getNonNeg(const dictionary& d, const word& k, const scalar deflt)
+{
+    return checkedEntries::getOrDefault
+    (
+        d, k, dimless, deflt, checkedEntries::nonNegative()
+    ).value();
+}
+
+word getChoice
+(
+    const dictionary& d,
+    const word& k,
+    const word& a,
+    const word& b
+)
+{
+    const word v(d.get<word>(k));
+    if (v != a && v != b)
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry '" << k << "' = " << v << " in " << d.name()
+            << " is not valid: choose " << a << " or " << b
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::siloFlowModel::siloFlowModel(const dictionary& dict)
+:
+    silo_(dict.getOrDefault<word>("silo", "user")),
+    lateral_(false),
+    disk_(true),
+    darcy_(dict.getOrDefault<bool>("darcy", false))
+{
+    dictionary p(dict.name());
+    if (dict.found("silo"))
+    {
+        p = presetDict(silo_, dict);
+        p.name() = dict.name();
+    }
+    p.merge(dict);
+
+    lateral_ = getChoice(p, "orifice", "bottom", "lateral") == "lateral";
+    disk_ = getChoice(p, "orificeShape", "disk", "slot") == "disk";
+
+    using namespace checkedEntries;
+    L_ = getOrDefault(p, "L", dimLength, 0.06, positive()).value();
+    D_ = get(p, "D", dimLength, positive()).value();
+    W_ = disk_ ? D_ : get(p, "W", dimLength, positive()).value();
+    d_ = getOrDefault(p, "d", dimLength, 538e-6, positive()).value();
+    phib_ = getOrDefault(p, "phib", dimless, 0.6, fraction()).value();
+    rhoP_ = getOrDefault(p, "rhoP", dimDensity, 2500, positive()).value();
+    rhoF_ = getOrDefault(p, "rhoF", dimDensity, 1.2, positive()).value();
+    etaF_ = getOrDefault(p, "etaF", dimDynamicViscosity, 1.8e-5, positive())
+        .value();
+    g_ = getOrDefault(p, "g", dimAcceleration, 9.81, positive()).value();
+
+    C0_ = getPos(p, lateral_ ? "C0l" : "C0");
+    alphaD_ = getNonNeg(p, "alphaD", 0);
+    alphaW_ = (lateral_ && !disk_) ? getNonNeg(p, "alphaW", 0) : 0;
+    gamma2_ = (lateral_ && !disk_) ? getNonNeg(p, "gamma2", 0) : 0;
+    beta_ = (alphaD_ > 0 || alphaW_ > 0) ? getPos(p, "beta")
+        : getNonNeg(p, "beta", 0);
+    lambda_ = getOrDefault(p, "lambda", dimless, 1, positive()).value();
+    xiPhi_ = getOrDefault(p, "xiPhi", dimless, 1, positive()).value();
+    A_ = getOrDefault(p, "A", dimless, 1, positive()).value();
+
+    if (alphaD_ >= 1 || alphaW_ >= 1)
+    {
+        FatalIOErrorInFunction(p)
+            << "Entries 'alphaD' = " << alphaD_ << " and 'alphaW' = "
+            << alphaW_ << " must lie in [0, 1) in " << p.name()
+            << exit(FatalIOError);
+    }
+
+    const scalar phiO = this->phiO();
+    if (!(phiO > 0 && phiO < 1))
+    {
+        FatalIOErrorInFunction(p)
+            << "The orifice volume fraction phi_o = xiPhi phib G_D G_W = "
+            << phiO << " is outside (0, 1): check 'xiPhi' = " << xiPhi_
+            << " and 'phib' = " << phib_ << " in " << p.name()
+            << exit(FatalIOError);
+    }
+
+    dictionary ergunDict;
+    ergunDict.add("permeabilityModel", word("Ergun"));
+    ergun_ = permeabilityModel::New(ergunDict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::siloFlowModel::GD() const
+{
+    return 1 - alphaD_*exp(-beta_*D_/d_);
+}
+
+
+Foam::scalar Foam::siloFlowModel::GW() const
+{
+    return (lateral_ && !disk_) ? 1 - alphaW_*exp(-beta_*W_/d_) : 1;
+}
+
+
+Foam::scalar Foam::siloFlowModel::F() const
+{
+    return (lateral_ && !disk_) ? 1/sqrt(1 + gamma2_*D_/W_) : 1;
+}
+
+
+Foam::scalar Foam::siloFlowModel::S0() const
+{
+    return disk_ ? constant::mathematical::pi*sqr(D_)/4 : D_*W_;
+}
+
+
+Foam::scalar Foam::siloFlowModel::Q0() const
+{
+    if (lateral_ && !disk_)
+    {
+        // Eq. (24)
+        return C0_*rhoP_*phib_*GD()*GW()*F()*W_*sqrt(g_*pow3(D_));
+    }
+    // Eq. (1), with C0l for a lateral disk
+    return C0_*phib_*rhoP_*GD()*S0()*sqrt(g_*D_);
+}
+
+
+Foam::scalar Foam::siloFlowModel::phiO() const
+{
+    return xiPhi_*phib_*GD()*GW();
+}
+
+
+Foam::scalar Foam::siloFlowModel::Nv() const
+{
+    const scalar phiO = this->phiO();
+    const scalar kappaV = ergun_->kappaV(phiO, d_);
+    return etaF_*Q0()/(sqr(phiO)*sqr(rhoP_)*kappaV*lambda_*g_*S0());
+}
+
+
+Foam::scalar Foam::siloFlowModel::Ni() const
+{
+    if (darcy_)
+    {
+        return 0;
+    }
+    const scalar phiO = this->phiO();
+    const scalar invKappaI = ergun_->invKappaI(phiO, d_);
+    return rhoF_*d_*sqr(Q0())*invKappaI
+        /(pow3(phiO)*pow3(rhoP_)*lambda_*g_*sqr(S0()));
+}
+
+
+Foam::scalar Foam::siloFlowModel::Qbar
+(
+    const scalar Qtilde,
+    const scalar ANv,
+    const scalar Ni
+)
+{
+    if (Qtilde == 1)
+    {
+        return 1;
+    }
+    const scalar s = (Qtilde > 1) ? 1 : -1;
+    const scalar a = 1 - s*Ni;
+    const scalar b = ANv + 2*s*Ni*Qtilde;
+    const scalar c = 1 + ANv*Qtilde + s*Ni*sqr(Qtilde);
+
+    // Delta = b^2 + 4ac, written as in Eq. (23): strictly positive
+    const scalar Delta = sqr(ANv) + 4*(1 + ANv*Qtilde) + 4*s*Ni*(sqr(Qtilde) - 1);
+    const scalar sqrtDelta = sqrt(max(Delta, scalar(0)));
+
+    if (b >= 0)
+    {
+        return 2*c/(b + sqrtDelta);
+    }
+    // b < 0 only when s = -1, where a = 1 + Ni > 0
+    return (sqrtDelta - b)/(2*a);
+}
+
+
+Foam::siloFlowModel::result Foam::siloFlowModel::solve(const scalar Qair) const
+{
+    if (!(Qair >= 0))
+    {
+        FatalErrorInFunction
+            << "Air flow rate Qair = " << Qair << " m3/s must be >= 0"
+            << exit(FatalError);
+    }
+
+    result r;
+    r.Qair = Qair;
+    r.Q0 = Q0();
+    r.Nv = Nv();
+    r.Ni = Ni();
+    const scalar phiO = this->phiO();
+    r.Qtilde = phiO*rhoP_*Qair/r.Q0;
+    r.Qbar = Qbar(r.Qtilde, A_*r.Nv, r.Ni);
+    r.Q = r.Qbar*r.Q0;
+    r.QDarcy = Qbar(r.Qtilde, A_*r.Nv, 0)*r.Q0;
+    r.coCurrent = r.Qtilde > 1;
+
+    // Eq. (18) and Eq. (20) at the orifice (with A on the viscous term)
+    r.vRel = (Qair - r.Q/(phiO*rhoP_))/S0();
+    const scalar aV = A_*etaF_/ergun_->kappaV(phiO, d_);
+    const scalar bI = darcy_ ? 0 : rhoF_*d_*ergun_->invKappaI(phiO, d_);
+    r.gradP = -(aV + bI*mag(r.vRel))*r.vRel;
+    r.inertialShare = bI*mag(r.vRel)/aV;
+    r.Rep = rhoF_*mag(r.vRel)*d_/etaF_;
+
+    return r;
+}
+
+
+Foam::string Foam::siloFlowModel::regime(const result& r)
+{
+    OStringStream os;
+    os  << (r.Qtilde == 1 ? "neutral (no relative gas flow at the orifice)"
+          : r.coCurrent ? "co-current (gas leaves with the grains)"
+          : "counter-current (gas enters through the orifice)");
+    if (r.Qtilde != 1)
+    {
+        const scalar dQ = (r.Q > 0) ? mag(r.QDarcy - r.Q)/r.Q : 0;
+        os  << "; at the orifice the inertial/viscous drag ratio is "
+            << r.inertialShare << " (Re_p " << r.Rep << "): "
+            << (r.inertialShare < 0.1 ? "Darcy dominates" :
+                r.inertialShare < 1 ? "both terms matter" :
+                "Forchheimer dominates")
+            << "; Darcy-only changes Q by " << 100*dQ << " %"
+            << (dQ < 0.01 ? " (Darcy is enough)" : " (keep Forchheimer)");
+    }
+    return os.str();
+}
+
+
+void Foam::siloFlowModel::writeData(Ostream& os) const
+{
+    os  << "silo " << silo_ << ": " << (lateral_ ? "lateral " : "bottom ")
+        << (disk_ ? "disk" : "slot") << " orifice, L " << L_ << " m, D "
+        << D_ << " m";
+    if (!disk_) { os << ", W " << W_ << " m"; }
+    os  << nl << "  d " << d_ << " m, phib " << phib_ << ", rhoP " << rhoP_
+        << ", rhoF " << rhoF_ << ", etaF " << etaF_ << ", g " << g_ << nl
+        << "  " << (lateral_ ? "C0l " : "C0 ") << C0_ << ", beta " << beta_
+        << ", alphaD " << alphaD_;
+    if (lateral_ && !disk_)
+    {
+        os << ", alphaW " << alphaW_ << ", gamma2 " << gamma2_;
+    }
+    os  << ", lambda " << lambda_ << ", xiPhi " << xiPhi_ << ", A " << A_
+        << (darcy_ ? ", Darcy only" : ", Darcy-Forchheimer") << nl
+        << "  Q0 " << Q0() << " kg/s, phi_o " << phiO() << ", S0 " << S0()
+        << " m2, Nv " << Nv() << ", Ni " << Ni() << nl;
+}
+
+
+// ************************************************************************* //
