@@ -1,0 +1,691 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "orificeMassFlow.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "IOdictionary.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "checkedEntries.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <sstream>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(orificeMassFlow, 0);
+    addToRunTimeSelectionTable(functionObject, orificeMassFlow, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- constant/granularProperties: the registered one, else read from disk;
+//  nullptr if there is none
+Foam::autoPtr<Foam::dictionary> granularProperties(const Foam::fvMesh& mesh)
+{
+    using namespace Foam;
+
+    const word name("granularProperties");
+
+    if (const auto* p = mesh.time().cfindObject<IOdictionary>(name))
+    {
+        return autoPtr<dictionary>::New(*p);
+    }
+    if (const auto* p = mesh.cfindObject<IOdictionary>(name))
+    {
+        return autoPtr<dictionary>::New(*p);
+    }
+
+    IOobject io
+    (
+        name,
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        return autoPtr<dictionary>::New(IOdictionary(io));
+    }
+
+    return nullptr;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::orificeMassFlow::setPatches
+(
+    const dictionary& dict
+)
+{
+    patchNames_ = dict.get<wordRes>("patches");
+
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+
+    if (patchNames_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'patches' in dictionary " << dict.name()
+            << " is empty" << nl
+            << "Valid patch names: " << flatOutput(pbm.names())
+            << exit(FatalIOError);
+    }
+
+    // Every entry must match at least one patch (or patch group)
+    for (const wordRe& re : patchNames_)
+    {
+        if (pbm.patchSet(wordReList(1, re), false, true).empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'patches' in dictionary " << dict.name()
+                << ": no patch matches " << re << nl
+                << "Valid patch names: " << flatOutput(pbm.names())
+                << exit(FatalIOError);
+        }
+    }
+
+    patchIDs_ = pbm.patchSet(patchNames_, false, true).sortedToc();
+
+    for (const label patchi : patchIDs_)
+    {
+        if (pbm[patchi].coupled())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'patches' in dictionary " << dict.name()
+                << ": patch " << pbm[patchi].name()
+                << " is coupled (type " << pbm[patchi].type()
+                << "); grains cannot leave through it"
+                << exit(FatalIOError);
+        }
+    }
+
+    QiPatch_.setSize(patchIDs_.size(), Zero);
+}
+
+
+void Foam::functionObjects::orificeMassFlow::readDensity
+(
+    const dictionary& dict
+)
+{
+    using namespace checkedEntries;
+
+    if (dict.found("rho"))
+    {
+        rho_ = get(dict, "rho", dimDensity, positive()).value();
+        return;
+    }
+
+    autoPtr<dictionary> gp(granularProperties(mesh_));
+
+    if (!gp.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << "No 'rho' [kg/m3] in dictionary " << dict.name()
+            << " and no constant/granularProperties to take"
+            << " rho = phib*rhoP from" << exit(FatalIOError);
+    }
+
+    const dimensionedScalar phib(get(gp(), "phib", dimless, fraction()));
+    const dimensionedScalar rhoP(get(gp(), "rhoP", dimDensity, positive()));
+
+    rho_ = (phib*rhoP).value();
+}
+
+
+void Foam::functionObjects::orificeMassFlow::readAnalytical
+(
+    const dictionary& dict
+)
+{
+    model_.clear();
+    Qair_ = 0;
+
+    const dictionary* aPtr = dict.findDict("analytical");
+
+    if (!aPtr)
+    {
+        return;
+    }
+
+    dictionary aDict(*aPtr);
+
+    Qair_ =
+        checkedEntries::getOrDefault
+        (
+            aDict,
+            "Qair",
+            dimVolume/dimTime,
+            0,
+            checkedEntries::nonNegative()
+        ).value();
+
+    // Grain properties of the simulation unless given here
+    autoPtr<dictionary> gp(granularProperties(mesh_));
+    if (gp.valid())
+    {
+        for (const word key : {"phib", "rhoP"})
+        {
+            if (!aDict.found(key) && gp->found(key))
+            {
+                aDict.add
+                (
+                    gp->lookupEntry(key, keyType::LITERAL).clone(aDict).ptr()
+                );
+            }
+        }
+    }
+
+    model_.reset(new siloFlowModel(aDict));
+}
+
+
+void Foam::functionObjects::orificeMassFlow::openFile()
+{
+    const scalar tNow = time_.value();
+    const bool restarted = foundProperty("fileStartTime");
+
+    fileStartTime_ =
+        restarted ? getProperty<scalar>("fileStartTime") : tNow;
+    startTime_ = fileStartTime_;
+
+    // Rows kept from the first run's file (master only)
+    DynamicList<string> headerLines;
+    DynamicList<string> rows;
+
+    scalarList t, Q, m;
+
+    if (Pstream::master() && writeToFile_)
+    {
+        const scalar tFile =
+            useUserTime_ ? time_.timeToUserTime(fileStartTime_)
+          : fileStartTime_;
+
+        const fileName dir(baseFileDir()/prefix_/Time::timeName(tFile));
+        const fileName fName(dir/(fileName_ + ".dat"));
+
+        mkDir(dir);
+
+        if (restarted && isFile(fName))
+        {
+            // Rows more than a fraction of a time step later than the
+            // restart time are dropped
+            const scalar tMax =
+                (useUserTime_ ? time_.timeOutputValue() : tNow)
+              + 0.1*time_.timeToUserTime(time_.deltaTValue());
+
+            DynamicList<scalar> tl, Ql, ml;
+
+            IFstream is(fName);
+            std::string line;
+            while (is.good())
+            {
+                is.getLine(line);
+
+                const auto first = line.find_first_not_of(" \t");
+                if (first == std::string::npos)
+                {
+                    continue;
+                }
+                if (line[first] == '#')
+                {
+                    if (rows.empty())
+                    {
+                        headerLines.append(line);
+                    }
+                    continue;
+                }
+
+                std::istringstream iss(line);
+                double ti = 0, Qi = 0, mi = 0;
+                if (!(iss >> ti >> Qi >> mi))
+                {
+                    continue;
+                }
+                if (ti <= tMax)
+                {
+                    rows.append(line);
+                    tl.append(ti);
+                    Ql.append(Qi);
+                    ml.append(mi);
+                }
+            }
+
+            t.transfer(tl);
+            Q.transfer(Ql);
+            m.transfer(ml);
+
+            Info<< type() << " " << name() << ": restart at time "
+                << time_.timeName() << ", continuing " << fName
+                << " (" << rows.size() << " rows kept)" << endl;
+        }
+        else if (restarted)
+        {
+            WarningInFunction
+                << "Restart from time " << time_.timeName()
+                << " but the file of the first run " << fName
+                << " is missing: starting a new one (the steady window"
+                << " will only see rows from now on)" << endl;
+        }
+
+        filePtr_.reset(new OFstream(fName));
+        initStream(filePtr_());
+
+        // Left-aligned time column, as after writeCommented()
+        filePtr_().setf(ios_base::left);
+
+        if (headerLines.empty())
+        {
+            writeFileHeader(filePtr_());
+        }
+        else
+        {
+            OFstream& os = filePtr_();
+            for (const string& l : headerLines)
+            {
+                os  << l.c_str() << nl;
+            }
+            for (const string& l : rows)
+            {
+                os  << l.c_str() << nl;
+            }
+            os  << "# Restart at time = " << time_.timeName() << endl;
+            writtenHeader_ = true;
+        }
+    }
+
+    Pstream::scatter(t);
+    Pstream::scatter(Q);
+    Pstream::scatter(m);
+
+    tHist_ = t;
+    QHist_ = Q;
+    mHist_ = m;
+}
+
+
+Foam::scalar Foam::functionObjects::orificeMassFlow::mass
+(
+    const volScalarField& alpha
+) const
+{
+    return rho_*gSum(alpha.primitiveField()*mesh_.V().field());
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::orificeMassFlow::writeFileHeader(Ostream& os)
+{
+    writeHeader(os, "Granular mass flow out through patches");
+    writeHeaderValue
+    (
+        os,
+        "Patches",
+        flatOutput(wordList(mesh_.boundaryMesh().names(), patchIDs_))
+    );
+    writeHeaderValue(os, "Bulk density rho [kg/m3]", rho_);
+    writeHeaderValue(os, "Granular flux", alphaPhiName_);
+    writeHeader
+    (
+        os,
+        "Qi: rho*alphaPhi summed over the patches, positive out;"
+        " discharged: sum Qi*deltaT"
+    );
+    writeHeader
+    (
+        os,
+        "balanceError: (remaining + outflow through all patches"
+        " - initial)/initial; otherOutflow: through the other patches"
+    );
+    writeHeader
+    (
+        os,
+        "Restart: rows later than the restart time are dropped and"
+        " the record continues in this file"
+    );
+
+    writeCommented(os, "Time");
+    writeTabbed(os, "Qi[kg/s]");
+    writeTabbed(os, "discharged[kg]");
+    writeTabbed(os, "remaining[kg]");
+    writeTabbed(os, "balanceError[-]");
+    writeTabbed(os, "otherOutflow[kg/s]");
+
+    if (patchIDs_.size() > 1)
+    {
+        for (const label patchi : patchIDs_)
+        {
+            writeTabbed
+            (
+                os,
+                "Q_" + mesh_.boundaryMesh()[patchi].name() + "[kg/s]"
+            );
+        }
+    }
+
+    os  << endl;
+
+    writtenHeader_ = true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::orificeMassFlow::orificeMassFlow
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, false),
+    patchNames_(),
+    patchIDs_(),
+    alphaName_("alpha.grains"),
+    alphaPhiName_("alphaPhi0.grains"),
+    phiName_("phi"),
+    rho_(0),
+    steadyTolerance_(0.1),
+    steadyAveraging_(0.05),
+    model_(),
+    Qair_(0),
+    fallbackReported_(false),
+    M0_(getProperty<scalar>("M0", -1)),
+    discharged_(getProperty<scalar>("discharged", 0)),
+    totalOut_(getProperty<scalar>("totalOut", 0)),
+    lastTimeIndex_(runTime.timeIndex()),
+    fileStartTime_(runTime.value()),
+    Qi_(0),
+    QiPatch_(),
+    otherQ_(0),
+    remaining_(0),
+    balanceError_(0)
+{
+    writeToFile_ = true;
+
+    read(dict);
+
+    openFile();
+
+    if (M0_ < 0)
+    {
+        if (const auto* alphaPtr = mesh_.findObject<volScalarField>(alphaName_))
+        {
+            remaining_ = mass(*alphaPtr);
+        }
+    }
+    else
+    {
+        Info<< type() << " " << name << ": restart with initial mass "
+            << M0_ << " kg, discharged " << discharged_ << " kg" << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::orificeMassFlow::read(const dictionary& dict)
+{
+    if (!fvMeshFunctionObject::read(dict) || !writeFile::read(dict))
+    {
+        return false;
+    }
+
+    setPatches(dict);
+
+    dict.readIfPresent("alpha", alphaName_);
+    dict.readIfPresent("alphaPhi", alphaPhiName_);
+    dict.readIfPresent("phi", phiName_);
+
+    readDensity(dict);
+
+    steadyTolerance_ =
+        checkedEntries::getOrDefault
+        (
+            dict, "steadyTolerance", dimless, 0.1, checkedEntries::positive()
+        ).value();
+
+    steadyAveraging_ =
+        checkedEntries::getOrDefault
+        (
+            dict, "steadyAveraging", dimless, 0.05, checkedEntries::fraction()
+        ).value();
+
+    readAnalytical(dict);
+
+    Info<< type() << " " << name() << ":" << nl
+        << "    patches          "
+        << flatOutput(wordList(mesh_.boundaryMesh().names(), patchIDs_))
+        << nl
+        << "    alpha            " << alphaName_ << nl
+        << "    alphaPhi         " << alphaPhiName_ << nl
+        << "    phi              " << phiName_ << nl
+        << "    rho              " << rho_ << " kg/m3" << nl
+        << "    steadyTolerance  " << steadyTolerance_ << nl
+        << "    steadyAveraging  " << steadyAveraging_ << nl;
+
+    if (model_.valid())
+    {
+        const siloFlowModel::result r(model_->solve(Qair_));
+        Info<< "    analytical       " << model_->silo()
+            << ", Qair = " << Qair_ << " m3/s: Q = " << r.Q
+            << " kg/s (Q0 = " << r.Q0 << " kg/s)" << nl;
+    }
+
+    Info<< endl;
+
+    return true;
+}
+
+
+bool Foam::functionObjects::orificeMassFlow::execute()
+{
+    const auto* alphaPtr = mesh_.findObject<volScalarField>(alphaName_);
+
+    if (!alphaPtr)
+    {
+        WarningInFunction
+            << "Unable to find volume fraction field " << alphaName_
+            << endl;
+
+        return false;
+    }
+
+    const label timeIndex = time_.timeIndex();
+
+    if (timeIndex == lastTimeIndex_)
+    {
+        return true;
+    }
+    if (timeIndex != lastTimeIndex_ + 1)
+    {
+        WarningInFunction
+            << "Executed at time index " << timeIndex << " after "
+            << lastTimeIndex_ << ": the discharged mass only counts the"
+            << " executed steps (use executeControl timeStep, interval 1)"
+            << endl;
+    }
+
+    const volScalarField& alpha = *alphaPtr;
+
+    const auto* alphaPhiPtr =
+        mesh_.findObject<surfaceScalarField>(alphaPhiName_);
+    const auto* phiPtr = mesh_.findObject<surfaceScalarField>(phiName_);
+
+    if (!alphaPhiPtr && !phiPtr)
+    {
+        WarningInFunction
+            << "Unable to find the flux fields " << alphaPhiName_
+            << " and " << phiName_ << endl;
+
+        return false;
+    }
+
+    if (!alphaPhiPtr && !fallbackReported_)
+    {
+        Info<< type() << " " << name() << ": " << alphaPhiName_
+            << " not registered; using " << alphaName_ << "*" << phiName_
+            << " on the patches (the mass balance is then only approximate)"
+            << endl;
+        fallbackReported_ = true;
+    }
+
+    if (M0_ < 0)
+    {
+        // Mass from which the discrete alpha update of this step started
+        M0_ = alpha.nOldTimes() ? mass(alpha.oldTime()) : remaining_;
+    }
+
+    // Mass flow rate out through each non-coupled patch [kg/s]
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    scalarField patchOut(pbm.size(), Zero);
+
+    forAll(pbm, patchi)
+    {
+        if (pbm[patchi].coupled())
+        {
+            continue;
+        }
+
+        if (alphaPhiPtr)
+        {
+            patchOut[patchi] =
+                rho_*sum(alphaPhiPtr->boundaryField()[patchi]);
+        }
+        else
+        {
+            patchOut[patchi] =
+                rho_
+               *sum
+                (
+                    alpha.boundaryField()[patchi]
+                   *phiPtr->boundaryField()[patchi]
+                );
+        }
+    }
+
+    Pstream::listCombineGather(patchOut, plusEqOp<scalar>());
+    Pstream::listCombineScatter(patchOut);
+
+    const scalar QAll = sum(patchOut);
+
+    Qi_ = 0;
+    forAll(patchIDs_, i)
+    {
+        QiPatch_[i] = patchOut[patchIDs_[i]];
+        Qi_ += QiPatch_[i];
+    }
+    otherQ_ = QAll - Qi_;
+
+    const scalar deltaT = time_.deltaTValue();
+
+    discharged_ += Qi_*deltaT;
+    totalOut_ += QAll*deltaT;
+
+    remaining_ = mass(alpha);
+    balanceError_ = (remaining_ + totalOut_ - M0_)/max(M0_, VSMALL);
+
+    lastTimeIndex_ = timeIndex;
+
+    setProperty("fileStartTime", fileStartTime_);
+    setProperty("M0", M0_);
+    setProperty("discharged", discharged_);
+    setProperty("totalOut", totalOut_);
+
+    setResult("Qi", Qi_);
+    setResult("discharged", discharged_);
+    setResult("remaining", remaining_);
+    setResult("balanceError", balanceError_);
+    setResult("otherOutflow", otherQ_);
+
+    return true;
+}
+
+
+bool Foam::functionObjects::orificeMassFlow::write()
+{
+    if (lastTimeIndex_ != time_.timeIndex() || M0_ < 0)
+    {
+        // Nothing computed for this time
+        return true;
+    }
+
+    Ostream& os = file();
+
+    writeCurrentTime(os);
+
+    os  << Qi_ << tab
+        << discharged_ << tab
+        << remaining_ << tab
+        << balanceError_ << tab
+        << otherQ_;
+
+    if (patchIDs_.size() > 1)
+    {
+        for (const scalar q : QiPatch_)
+        {
+            os  << tab << q;
+        }
+    }
+
+    os  << endl;
+
+    tHist_.append(time_.timeOutputValue());
+    QHist_.append(Qi_);
+    mHist_.append(discharged_);
+
+    Log << type() << " " << name() << " write:" << nl
+        << "    Qi = " << Qi_ << " kg/s" << nl
+        << "    discharged = " << discharged_ << " kg" << nl
+        << "    remaining = " << remaining_ << " kg" << nl
+        << "    balanceError = " << balanceError_ << nl
+        << "    otherOutflow = " << otherQ_ << " kg/s" << nl
+        << endl;
+
+    return true;
+}
+
+
+bool Foam::functionObjects::orificeMassFlow::end()
+{
+    reportSteady();
+
+    return true;
+}
+
+
+// ************************************************************************* //
