@@ -91,15 +91,18 @@ Usage
         type         | type name: orificeMassFlow          | yes |
         patches      | orifice patch names (wordRes, groups) | yes |
         alpha        | granular volume fraction field      | no  | alpha.grains
-        alphaPhi     | granular volumetric flux [m3/s]; if not registered, alpha_b*phi on the patches | no | alphaPhi0.grains
+        alphaPhi     | granular flux [m3/s] (1)            | no  | alphaPhi0.grains
         phi          | mixture volumetric flux [m3/s]      | no  | phi
         rho          | bulk density [kg/m3]                | no  | phib*rhoP
         steadyTolerance | relative band of the steady window | no | 0.1
-        steadyAveraging | running-mean width, fraction of the flow period | no | 0.05
-        analytical   | siloFlowModel dictionary, plus Qair [m3/s] | no |
-        writePrecision | digits in the .dat file           | no  | writePrecision
+        steadyAveraging | running-mean width / flow period | no  | 0.05
+        analytical   | siloFlowModel dict, plus Qair [m3/s] | no |
+        writePrecision | digits in the .dat file           | no  | controlDict
         log          | write to standard output            | no  | yes
     \endtable
+
+    (1) If not registered, alpha_b*phi on the patches is used instead (said
+    once in the log; the balance is then approximate).
 
     Without \c rho, phib (dimless) and rhoP [kg/m3] are read from the top
     level of constant/granularProperties.  Without phib and rhoP of its
