@@ -91,7 +91,7 @@ Usage
         type         | type name: orificeMassFlow          | yes |
         patches      | orifice patch names (wordRes, groups) | yes |
         alpha        | granular volume fraction field      | no  | alpha.grains
-        alphaPhi     | granular flux [m3/s] (1)            | no  | alphaPhi0.grains
+        alphaPhi     | granular flux [m3/s] (1)  | no  | alphaPhi0.grains
         phi          | mixture volumetric flux [m3/s]      | no  | phi
         rho          | bulk density [kg/m3]                | no  | phib*rhoP
         steadyTolerance | relative band of the steady window | no | 0.1
