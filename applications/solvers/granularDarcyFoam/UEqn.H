@@ -1,0 +1,51 @@
+// Momentum of the mixture.  The transposed part of div(eta (grad U +
+// grad U^T)) is explicit; the added-and-subtracted Laplacian
+// (transposeStabilisation*eta) makes its lagging dissipative.
+const surfaceScalarField etaf("etaf", fvc::interpolate(eta));
+const surfaceScalarField etaStabf("etaStabf", transposeStabilisation*etaf);
+
+fvVectorMatrix UEqn
+(
+    fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
+  - fvm::laplacian(etaf, U)
+  - fvc::div(eta*dev2(T(fvc::grad(U))))
+  - fvm::laplacian(etaStabf, U)
+  + fvc::laplacian(etaStabf, U)
+ ==
+    fvOptions(rho, U)
+);
+
+if (wallFriction)
+{
+    // Eq. (14), implicit: 2 muW p/(W |u|) in the grains
+    const dimensionedScalar uSmall("uSmall", dimVelocity, 1e-6);
+    UEqn += fvm::Sp
+    (
+        alpha1*2*frictionMuW*max(p, dimensionedScalar(dimPressure, Zero))
+       /(frictionW*(mag(U) + uSmall)),
+        U
+    );
+}
+
+UEqn.relax();
+
+fvOptions.constrain(UEqn);
+
+if (pimple.momentumPredictor())
+{
+    solve
+    (
+        UEqn
+     ==
+        fvc::reconstruct
+        (
+            (
+              - ghf*fvc::snGrad(rho)
+              - fvc::snGrad(p_rgh)
+              - fvc::snGrad(pf)
+            )*mesh.magSf()
+        )
+    );
+
+    fvOptions.correct(U);
+}

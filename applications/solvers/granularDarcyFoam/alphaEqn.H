@@ -1,0 +1,44 @@
+// Bounded, conservative transport of the granular volume fraction (MULES)
+// with interface compression; alphaPhi is the limited granular volume flux.
+{
+    surfaceScalarField phic(cAlpha*mag(phi/mesh.magSf()));
+
+    const volVectorField gradAlpha(fvc::grad(alpha1));
+    const surfaceVectorField gradAlphaf(fvc::interpolate(gradAlpha));
+    const surfaceScalarField nHatf
+    (
+        (gradAlphaf/(mag(gradAlphaf) + deltaN)) & mesh.Sf()
+    );
+
+    // No compression flux through non-coupled boundaries
+    forAll(phic.boundaryField(), patchi)
+    {
+        if (!phic.boundaryField()[patchi].coupled())
+        {
+            phic.boundaryFieldRef()[patchi] = 0;
+        }
+    }
+
+    const surfaceScalarField phir(phic*nHatf);
+
+    alphaPhi =
+        fvc::flux(phi, alpha1, "div(phi,alpha)")
+      + fvc::flux
+        (
+           -fvc::flux(-phir, alpha2, "div(phirb,alpha)"),
+            alpha1,
+            "div(phirb,alpha)"
+        );
+
+    MULES::explicitSolve
+    (
+        geometricOneField(),
+        alpha1,
+        phi,
+        alphaPhi,
+        oneField(),
+        zeroField()
+    );
+
+    alpha2 = scalar(1) - alpha1;
+}

@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Application
+    granularDarcyFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    Transient solver for the discharge of a dense granular medium from a
+    silo, tracked against air with a bounded, conservative volume fraction
+    (MULES), with the mu(I) rheology and, optionally, the coupling with the
+    interstitial gas through a Darcy-Forchheimer pore pressure
+    (Zhou et al. 2019, Phys. Rev. Fluids 4, 124305, Eqs. 9-16):
+
+    \f[
+        \ddt{\rho U} + \div(\rho U U) - \div(\eta (\grad U + \grad U^T))
+      = - \grad p - \grad p_f + \rho g + f_w
+    \f]
+    \f[
+        \div(K \grad p_f) = 0, \qquad
+        K = \frac{2}{a + \sqrt{a^2 + 4 b |\grad p_f|}}
+    \f]
+
+    with \f$ \rho = \alpha \phi_b \rho_p + (1 - \alpha)\rho_f \f$, the
+    granular viscosity \f$ \eta(|\dot\gamma|, p) \f$ from a runtime-selected
+    granularViscosityModel evaluated with the mechanical pressure p (clipped
+    at zero), f_w the optional quasi-2D wall friction of Eq. (14) and
+    a, b the Ergun/Darcy coefficients of the bed (multiplied by zetaInf in
+    the air).  -grad p_f enters the face fluxes with the buoyancy term, so
+    that it cannot drive a checkerboard.  The transposed viscous stress is
+    explicit; an implicit Laplacian of stabilisation (added and subtracted)
+    makes its lagging dissipative.
+
+    \heading Required fields
+    \plaintable
+        alpha.grains | granular volume fraction (VOF) [-]
+        U            | velocity [m/s]
+        p_rgh        | p - rho g.(h - hRef) [Pa]
+        pf           | pore (gas) pressure [Pa], with gasModel Darcy or
+                       Forchheimer
+    \endplaintable
+
+    \heading Dictionaries
+    \plaintable
+        constant/granularProperties | phib, rheology (granularViscosityModel)
+                                      and optional wallFriction {W muW}
+        constant/gasProperties      | rhoF, etaF, gasModel (none, Darcy,
+                                      Forchheimer), permeabilityModel,
+                                      zetaInf
+    \endplaintable
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "subCycle.H"
+#include "MULES.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "granularViscosityModel.H"
+#include "ForchheimerDrag.H"
+#include "checkedEntries.H"
+#include "fixedValueFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Granular discharge from silos: mu(I) continuum against air (VOF),"
+        " with a Darcy-Forchheimer pore-pressure coupling"
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "alphaCourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        while (pimple.loop())
+        {
+            if (pimple.firstIter())
+            {
+                #include "alphaEqnSubCycle.H"
+                #include "pfEqn.H"
+            }
+
+            #include "granularViscosity.H"
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        #include "granularDiagnostics.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,16 @@
+// Effective viscosity of the mixture: the granular law where alpha = 1,
+// evaluated with the strain rate sqrt(2 D:D) and the mechanical pressure p
+// (the law clips it at zero), and the gas viscosity where alpha = 0
+{
+    const volScalarField gammaDot(std::sqrt(2.0)*mag(symm(fvc::grad(U))));
+    const tmp<volScalarField> tetaG(rheology->eta(gammaDot, p));
+
+    eta = alpha1*tetaG() + alpha2*etaAir;
+    eta.correctBoundaryConditions();
+
+    if (pimple.finalIter())
+    {
+        inertialNumber = rheology->I(gammaDot, p);
+        illPosed = rheology->illPosed(inertialNumber, alpha1);
+    }
+}

@@ -1,0 +1,71 @@
+// Pore (gas) pressure: div(K grad pf) = 0, K = 2/(a + sqrt(a^2 + 4 b |grad pf|))
+// with the bed's Ergun/Darcy coefficients a, b in the grains and a/zetaInf,
+// b/zetaInf in the air, blended harmonically by alpha (resistances in
+// series).  Darcy: one linear solve.  Forchheimer: Picard iterations on K
+// until K changes by less than ForchheimerTolerance.
+if (gasCoupled)
+{
+    const scalar aBed = drag->a(phib.value());
+    const scalar bBed = forchheimer ? drag->b(phib.value()) : 0;
+
+    label iter = 0;
+    scalar dK = GREAT;
+    scalar residual = 0;
+    for (iter = 1; iter <= (forchheimer ? nPfIter : 1); ++iter)
+    {
+        const volVectorField gradPf(fvc::grad(pf));
+        scalar maxDK = 0;
+        forAll(Kpf, celli)
+        {
+            const scalar G = mag(gradPf[celli]);
+            const scalar Kbed = ForchheimerDrag::mobility(aBed, bBed, G);
+            const scalar Kair =
+                ForchheimerDrag::mobility(aBed/zetaInf, bBed/zetaInf, G);
+            const scalar a1 = min(max(alpha1[celli], scalar(0)), scalar(1));
+            const scalar Knew = 1/(a1/Kbed + (1 - a1)/Kair);
+            if (Kpf[celli] > 0)
+            {
+                maxDK = max(maxDK, mag(Knew - Kpf[celli])/Knew);
+            }
+            else
+            {
+                maxDK = GREAT;
+            }
+            Kpf[celli] = Knew;
+        }
+        Kpf.correctBoundaryConditions();
+        reduce(maxDK, maxOp<scalar>());
+
+        fvScalarMatrix pfEqn
+        (
+            fvm::laplacian(fvc::interpolate(Kpf, "interpolate(Kpf)"), pf)
+        );
+        residual = pfEqn.solve().initialResidual();
+        dK = maxDK;
+
+        if (!forchheimer || (dK < pfTolerance && iter > 1))
+        {
+            break;
+        }
+    }
+
+    if (forchheimer)
+    {
+        Info<< "Pore pressure (Forchheimer): " << min(iter, nPfIter)
+            << " Picard iterations, max relative change of K " << dK
+            << ", initial residual " << residual << endl;
+        if (dK > pfTolerance)
+        {
+            WarningInFunction
+                << "Forchheimer iterations did not converge: max relative"
+                << " change of K " << dK << " > ForchheimerTolerance "
+                << pfTolerance << " after " << nPfIter << " iterations"
+                << " (raise nForchheimerIter in constant/gasProperties)"
+                << endl;
+        }
+    }
+    else
+    {
+        Info<< "Pore pressure (Darcy): initial residual " << residual << endl;
+    }
+}

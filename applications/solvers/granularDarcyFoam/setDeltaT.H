@@ -1,0 +1,12 @@
+// Time step from the Courant numbers: immediate reduction, damped increase
+if (adjustTimeStep)
+{
+    const scalar maxDeltaTFact =
+        min(maxCo/(CoNum + SMALL), maxAlphaCo/(alphaCoNum + SMALL));
+    const scalar deltaTFact =
+        min(min(maxDeltaTFact, 1.0 + 0.1*maxDeltaTFact), 1.2);
+
+    runTime.setDeltaT(min(deltaTFact*runTime.deltaTValue(), maxDeltaT));
+
+    Info<< "deltaT = " << runTime.deltaTValue() << endl;
+}
