@@ -40,7 +40,7 @@ if (gasCoupled)
         (
             fvm::laplacian(fvc::interpolate(Kpf, "interpolate(Kpf)"), pf)
         );
-        residual = pfEqn.solve().initialResidual();
+        residual = pfEqn.solve(mesh.solver(pf.name())).initialResidual();
         dK = maxDK;
 
         if (!forchheimer || (dK < pfTolerance && iter > 1))
