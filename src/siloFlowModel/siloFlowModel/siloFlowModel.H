@@ -205,7 +205,7 @@ public:
             //- The model at one air flow rate [m3/s]
             result solve(const scalar Qair) const;
 
-            //- Closed-top, no-injection flow rate (Qair = 0) [kg/s]
+            //- Grain mass flow rate Q [kg/s] at the air flow rate Qair [m3/s]
             scalar Q(const scalar Qair) const { return solve(Qair).Q; }
 
             //- One line: co-/counter-current and which drag term dominates
