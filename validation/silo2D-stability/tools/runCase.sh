@@ -1,0 +1,10 @@
+#!/bin/bash
+# usage: run.sh name [solver]
+. /work/main/etc/bashrc
+cd /tmp/silo/$1 || exit 1
+solver=${2:-granularDarcyFoam}
+rm -rf 0 [0-9]*.[0-9]* postProcessing; cp -r 0.orig 0
+blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1 || exit 1
+start=$(date +%s)
+timeout ${TMO:-400} $solver > log.solver 2>&1
+echo "rc=$? wall=$(( $(date +%s)-start ))" > wall.txt
