@@ -31,7 +31,7 @@ UEqn.relax();
 
 fvOptions.constrain(UEqn);
 
-if (pimple.momentumPredictor())
+if (projection || pimple.momentumPredictor())
 {
     solve
     (

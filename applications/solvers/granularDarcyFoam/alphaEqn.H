@@ -1,6 +1,10 @@
 // Bounded, conservative transport of the granular volume fraction (MULES)
 // with interface compression; alphaPhi is the limited granular volume flux.
 {
+    // inletOutlet conditions must switch with the current flux, or a face
+    // that turned to inflow would carry grains back in
+    alpha1.correctBoundaryConditions();
+
     surfaceScalarField phic(cAlpha*mag(phi/mesh.magSf()));
 
     const volVectorField gradAlpha(fvc::grad(alpha1));
@@ -41,4 +45,5 @@
     );
 
     alpha2 = scalar(1) - alpha1;
+    alpha2.correctBoundaryConditions();
 }

@@ -244,6 +244,20 @@ volScalarField illPosed
     dimensionedScalar(dimless, Zero)
 );
 
+const word pressureCoupling
+(
+    pimple.dict().getOrDefault<word>("pressureCoupling", "projection")
+);
+if (pressureCoupling != "projection" && pressureCoupling != "PISO")
+{
+    FatalIOErrorInFunction(pimple.dict())
+        << "Unknown pressureCoupling " << pressureCoupling
+        << " in PIMPLE of system/fvSolution; valid: 2(projection PISO)"
+        << exit(FatalIOError);
+}
+const bool projection(pressureCoupling == "projection");
+Info<< "Pressure coupling: " << pressureCoupling << nl;
+
 const scalar transposeStabilisation
 (
     pimple.dict().getOrDefault<scalar>("transposeStabilisation", 1)

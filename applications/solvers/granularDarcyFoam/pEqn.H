@@ -1,20 +1,50 @@
+// Pressure-velocity coupling.
+//
+// projection (default): incremental projection with the inertial weight
+//     D = deltaT/rho: U* from the implicit momentum predictor (old pressure),
+//     the old face forces removed, then div(D grad p_rgh) = div(phiHbyA).
+//     Unlike PISO's 1/A weighting, it converges in one corrector whatever
+//     the viscosity (eta up to etaMax ~ 1e3-1e4 Pa s in the static bulk,
+//     where PISO's neighbour-neglect error is of the order of the
+//     correction itself).
+// PISO: the interFoam coupling with 1/A, for comparison.
 {
-    const volScalarField rAU("rAU", 1.0/UEqn.A());
-    const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
-    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
-    surfaceScalarField phiHbyA
+    const surfaceScalarField forcef
     (
-        "phiHbyA",
-        fvc::flux(HbyA)
-      + fvc::interpolate(rho*rAU)*fvc::ddtCorr(U, phi)
+        (-ghf*fvc::snGrad(rho) - fvc::snGrad(pf))*mesh.magSf()
     );
+
+    volScalarField rAU("rAU", 1.0/UEqn.A());
+    if (projection)
+    {
+        rAU = runTime.deltaT()/rho;
+    }
+    const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+
+    volVectorField HbyA("HbyA", U);
+    if (projection)
+    {
+        // U* without the pressure and body forces it was predicted with
+        HbyA = U - rAU*fvc::reconstruct
+        (
+            forcef - fvc::snGrad(p_rgh)*mesh.magSf()
+        );
+    }
+    else
+    {
+        HbyA = rAU*UEqn.H();
+    }
+    HbyA = constrainHbyA(HbyA, U, p_rgh);
+
+    surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));
+    if (!projection)
+    {
+        phiHbyA += fvc::interpolate(rho*rAU)*fvc::ddtCorr(U, phi);
+    }
     adjustPhi(phiHbyA, U, p_rgh);
 
     // Body forces on faces: buoyancy and the pore-pressure gradient
-    const surfaceScalarField phig
-    (
-        (-ghf*fvc::snGrad(rho) - fvc::snGrad(pf))*rAUf*mesh.magSf()
-    );
+    const surfaceScalarField phig(forcef*rAUf);
     phiHbyA += phig;
 
     constrainPressure(p_rgh, U, phiHbyA, rAUf);
