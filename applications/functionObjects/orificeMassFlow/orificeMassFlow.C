@@ -142,9 +142,16 @@ void Foam::functionObjects::orificeMassFlow::readDensity
 {
     using namespace checkedEntries;
 
+    // Geometric scale of the mesh to the whole silo: 360/angle for a wedge,
+    // silo thickness/mesh thickness for a 2D slice (default 1)
+    const scalar scale
+    (
+        getOrDefault(dict, "scale", dimless, 1, positive()).value()
+    );
+
     if (dict.found("rho"))
     {
-        rho_ = get(dict, "rho", dimDensity, positive()).value();
+        rho_ = scale*get(dict, "rho", dimDensity, positive()).value();
         return;
     }
 
@@ -161,7 +168,7 @@ void Foam::functionObjects::orificeMassFlow::readDensity
     const dimensionedScalar phib(get(gp(), "phib", dimless, fraction()));
     const dimensionedScalar rhoP(get(gp(), "rhoP", dimDensity, positive()));
 
-    rho_ = (phib*rhoP).value();
+    rho_ = scale*(phib*rhoP).value();
 }
 
 

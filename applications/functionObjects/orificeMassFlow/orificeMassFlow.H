@@ -94,6 +94,7 @@ Usage
         alphaPhi     | granular flux [m3/s] (1)  | no  | alphaPhi0.grains
         phi          | mixture volumetric flux [m3/s]      | no  | phi
         rho          | bulk density [kg/m3]                | no  | phib*rhoP
+        scale        | mesh-to-silo factor: 360/angle (wedge), silo/mesh thickness (2D slice) | no | 1
         steadyTolerance | relative band of the steady window | no | 0.1
         steadyAveraging | running-mean width / flow period | no  | 0.05
         analytical   | siloFlowModel dict, plus Qair [m3/s] | no |

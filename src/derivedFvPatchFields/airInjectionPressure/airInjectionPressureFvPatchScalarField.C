@@ -34,7 +34,8 @@ airInjectionPressureFvPatchScalarField
     fixedGradientFvPatchScalarField(p, iF),
     Qair_(),
     phiName_("phi"),
-    KName_("Kpf")
+    KName_("Kpf"),
+    scale_(1)
 {}
 
 
@@ -49,8 +50,15 @@ airInjectionPressureFvPatchScalarField
     fixedGradientFvPatchScalarField(p, iF),
     Qair_(Function1<scalar>::New("Qair", dict)),
     phiName_(dict.getOrDefault<word>("phi", "phi")),
-    KName_(dict.getOrDefault<word>("K", "Kpf"))
+    KName_(dict.getOrDefault<word>("K", "Kpf")),
+    scale_(dict.getOrDefault<scalar>("scale", 1))
 {
+    if (!(scale_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'scale' = " << scale_ << " on patch " << p.name()
+            << " must be > 0" << exit(FatalIOError);
+    }
     if (dict.found("value"))
     {
         fvPatchScalarField::operator=(scalarField("value", dict, p.size()));
@@ -85,7 +93,8 @@ airInjectionPressureFvPatchScalarField
     fixedGradientFvPatchScalarField(ptf, p, iF, mapper),
     Qair_(ptf.Qair_.clone()),
     phiName_(ptf.phiName_),
-    KName_(ptf.KName_)
+    KName_(ptf.KName_),
+    scale_(ptf.scale_)
 {}
 
 
@@ -98,7 +107,8 @@ airInjectionPressureFvPatchScalarField
     fixedGradientFvPatchScalarField(ptf),
     Qair_(ptf.Qair_.clone()),
     phiName_(ptf.phiName_),
-    KName_(ptf.KName_)
+    KName_(ptf.KName_),
+    scale_(ptf.scale_)
 {}
 
 
@@ -112,7 +122,8 @@ airInjectionPressureFvPatchScalarField
     fixedGradientFvPatchScalarField(ptf, iF),
     Qair_(ptf.Qair_.clone()),
     phiName_(ptf.phiName_),
-    KName_(ptf.KName_)
+    KName_(ptf.KName_),
+    scale_(ptf.scale_)
 {}
 
 
@@ -149,7 +160,7 @@ void Foam::airInjectionPressureFvPatchScalarField::updateCoeffs()
     const scalarField& Kp = K.boundaryField()[patch().index()];
 
     const scalar S = gSum(patch().magSf());
-    const scalar wIn = (Qair() + gSum(phip))/S;
+    const scalar wIn = (Qair()/scale_ + gSum(phip))/S;
 
     gradient() = wIn/max(Kp, scalar(VSMALL));
 
@@ -163,6 +174,7 @@ void Foam::airInjectionPressureFvPatchScalarField::write(Ostream& os) const
     Qair_->writeData(os);
     os.writeEntryIfDifferent<word>("phi", "phi", phiName_);
     os.writeEntryIfDifferent<word>("K", "Kpf", KName_);
+    os.writeEntryIfDifferent<scalar>("scale", 1, scale_);
     writeEntry("value", os);
 }
 

@@ -42,6 +42,7 @@ Usage
         Qair     | injected air volume flow rate [m3/s], Function1 of time | yes |
         phi      | mixture volumetric flux              | no       | phi
         K        | gas mobility field                   | no       | Kpf
+        scale    | mesh-to-silo factor: Qair is for the whole silo, the patch sees Qair/scale (360/angle for a wedge) | no | 1
     \endtable
 
     \verbatim
@@ -87,6 +88,9 @@ class airInjectionPressureFvPatchScalarField
 
         //- Name of the gas mobility field
         word KName_;
+
+        //- Mesh-to-silo factor (the patch carries Qair/scale)
+        scalar scale_;
 
 
 public:
