@@ -1,0 +1,158 @@
+#!/usr/bin/python3
+"""Post-processing of runs/ -> *.csv and *.png in this folder (see README.md)."""
+import os, re, glob, math, csv
+import numpy as np
+import matplotlib; matplotlib.use('Agg')
+import matplotlib.pyplot as plt
+here = os.path.dirname(os.path.abspath(__file__))
+runs = os.path.join(here, 'runs')
+RHO, G, T = 1500.0, 9.81, 1e-3
+
+def dat(name):
+    f = glob.glob(os.path.join(runs, name, 'postProcessing/orificeMassFlow1/*/orificeMassFlow.dat'))[0]
+    a = np.loadtxt(f, comments='#')
+    return dict(t=a[:, 0], Qi=a[:, 1] / T, dis=a[:, 2], rem=a[:, 3], bal=a[:, 4], oth=a[:, 5] / T)
+
+def steady(name):
+    f = glob.glob(os.path.join(runs, name, 'postProcessing/orificeMassFlow1/*/steadyFlow.dat'))[0]
+    d = {}
+    for l in open(f):
+        l = l.split('//')[0].split()
+        if len(l) >= 2:
+            try: d[l[0]] = float(l[1])
+            except ValueError: d[l[0]] = l[1]
+    for k in ('Q', 'QMean', 'QStd', 'QMedian'):
+        if k in d: d[k] /= T          # per metre of thickness
+    return d
+
+def exists(name):
+    return bool(glob.glob(os.path.join(runs, name, 'postProcessing/orificeMassFlow1/*/steadyFlow.dat')))
+
+def wall(name):
+    return float(open(os.path.join(runs, name, 'wall.txt')).read())
+
+def exectimes(name):
+    """(time, ExecutionTime) pairs from the log."""
+    t, e, cur = [], [], None
+    for l in open(os.path.join(runs, name, 'log.granularDarcyFoam')):
+        if l.startswith('Time = '): cur = float(l.split()[2])
+        elif l.startswith('ExecutionTime') and cur is not None:
+            t.append(cur); e.append(float(l.split()[2])); cur = None
+    return np.array(t), np.array(e)
+
+def ncells(name):
+    for l in open(os.path.join(runs, name, 'log.blockMesh')):
+        m = re.search(r'nCells:\s*(\d+)', l)
+        if m: return int(m.group(1))
+
+def wmean(d, t0, t1):
+    m = (d['t'] >= t0) & (d['t'] <= t1)
+    dt = np.diff(np.concatenate([[0], d['t']]))[m]
+    return np.sum(d['Qi'][m] * dt) / np.sum(dt)
+
+def wcsv(fn, hdr, rows):
+    with open(os.path.join(here, fn), 'w', newline='') as f:
+        w = csv.writer(f); w.writerow(hdr)
+        for r in rows: w.writerow(r)
+    print('wrote', fn)
+    for r in [hdr] + rows: print('   ', r)
+
+g = lambda x: float('%.5g' % x)
+
+# ---- 1. scaling ------------------------------------------------------------
+Ds = [D for D in (6, 10, 14) if exists('scale_D%d' % D)]
+if Ds:
+    rows, Qs = [], []
+    for D in Ds:
+        n = 'scale_D%d' % D; s = steady(n); d = dat(n)
+        Q = s.get('QMean', float('nan'))
+        Qs.append(Q)
+        C = Q / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)
+        rows.append([D, 60, 80, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)),
+                     g(Q), g(s.get('Q', np.nan)), g(s.get('QStd', np.nan)), g(s.get('QHalvesDiff', np.nan)),
+                     g(wmean(d, 0.08, 0.15)), g(C), g(wall(n))])
+    wcsv('scaling.csv', ['D_mm', 'L_mm', 'fill_mm', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m',
+                         'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.08-0.15s', 'C_for_n1.5', 'wall_s'], rows)
+    Dm = np.array(Ds) * 1e-3; Qs = np.array(Qs)
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    if len(Ds) >= 2:
+        n_, b_ = np.polyfit(np.log(Dm), np.log(Qs), 1)
+        Cfit = math.exp(b_) / (RHO * math.sqrt(G))
+        C15 = np.mean(Qs / (RHO * math.sqrt(G) * Dm ** 1.5))
+        open(os.path.join(here, 'scaling_fit.txt'), 'w').write(
+            'n %.4f\nC(n free) %.4f\nC(n=1.5, mean) %.4f\n' % (n_, Cfit, C15))
+        print('fit: n = %.3f  C = %.3f  C(n=1.5) = %.3f' % (n_, Cfit, C15))
+        DD = np.linspace(Dm.min() * 0.8, Dm.max() * 1.2, 50)
+        ax[0].loglog(DD * 1e3, Cfit * RHO * math.sqrt(G) * DD ** n_, 'k-',
+                     label='fit: Q = %.2f rho sqrt(g) D^%.3f' % (Cfit, n_))
+        ax[0].loglog(DD * 1e3, 1.5 * RHO * math.sqrt(G) * DD ** 1.5, 'g--', label='C = 1.5, n = 1.5 (notes)')
+    ax[0].loglog(Dm * 1e3, Qs, 'ro', label='granularDarcyFoam, L = 60 mm')
+    ax[0].set_xlabel('D [mm]'); ax[0].set_ylabel('steady Q [kg/s per m]'); ax[0].legend(fontsize=8)
+    ax[0].set_title('D^{3/2} scaling (2D, 1 mm cells)')
+    for D in Ds:
+        d = dat('scale_D%d' % D); ax[1].plot(d['t'], d['Qi'], lw=0.7, label='D = %d mm' % D)
+        s = steady('scale_D%d' % D)
+        if s.get('found') == 'yes':
+            ax[1].hlines(s['QMean'], s['tStart'], s['tEnd'], colors='k', lw=1.5)
+    ax[1].set_xlabel('t [s]'); ax[1].set_ylabel('Q_i [kg/s per m]'); ax[1].legend(fontsize=8)
+    ax[1].set_title('Q_i(t); black: steady window mean')
+    fig.tight_layout(); fig.savefig(os.path.join(here, 'scaling.png'), dpi=120)
+
+# ---- 2. fill height --------------------------------------------------------
+cases2 = [(n, L) for n, L in (('scale_D10', 60), ('fill_D10_h40', 60), ('balance', 40)) if exists(n)]
+if cases2:
+    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    rows = []
+    for n, L in cases2:
+        d = dat(n); s = steady(n)
+        h = d['rem'] / (RHO * L * 1e-3 * T) * 1e3     # mean fill height [mm]
+        ax[0].plot(d['t'], d['Qi'], lw=0.7, label=n)
+        ax[1].plot(d['t'], h, label=n)
+        if s.get('found') == 'yes':
+            i0 = np.searchsorted(d['t'], s['tStart']); i1 = min(np.searchsorted(d['t'], s['tEnd']), len(h) - 1)
+            rows.append([n, L, 10, g(h[0]), s['found'], g(s['tStart']), g(s['tEnd']), g(h[i0]), g(h[i1]),
+                         g(s['QMean']), g(s['QStd']), g(s['QHalvesDiff'])])
+        else:
+            rows.append([n, L, 10, g(h[0]), s.get('found'), '', '', '', '', '', '', ''])
+    wcsv('fill.csv', ['case', 'L_mm', 'D_mm', 'h0_mm', 'steady_found', 'tStart_s', 'tEnd_s', 'h_at_tStart_mm',
+                      'h_at_tEnd_mm', 'QMean_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff'], rows)
+    ax[0].set_ylabel('Q_i [kg/s per m]'); ax[0].legend(fontsize=8)
+    ax[1].set_ylabel('mean fill height = remaining/(rho L) [mm]'); ax[1].set_xlabel('t [s]')
+    fig.tight_layout(); fig.savefig(os.path.join(here, 'fill.png'), dpi=120)
+
+# ---- 3. mass balance -------------------------------------------------------
+if exists('balance'):
+    d = dat('balance'); s = steady('balance')
+    M0 = d['rem'][0] + d['dis'][0]
+    wcsv('balance.csv', ['case', 'tEnd_s', 'M0_kg', 'remaining_end_kg', 'remaining_fraction', 'max_abs_balanceError',
+                         'max_abs_otherOutflow_kg_s_m', 'steps', 'QMean_kg_s_m'],
+         [['balance', g(d['t'][-1]), g(M0), g(d['rem'][-1]), g(d['rem'][-1] / M0), g(np.max(np.abs(d['bal']))),
+           g(np.max(np.abs(d['oth']))), len(d['t']), g(s.get('QMean', np.nan))]])
+
+# ---- 4. serial vs parallel -------------------------------------------------
+if exists('par_serial') and exists('par_np2'):
+    rows = []
+    for n, np_ in (('par_serial', 1), ('par_np2', 2)):
+        d = dat(n); s = steady(n)
+        rows.append([n, np_, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)), g(s.get('QMean', np.nan)),
+                     g(s.get('Q', np.nan)), g(wmean(d, 0.08, 0.2)), len(d['t']), g(wall(n)), g(np.max(np.abs(d['bal'])))])
+    for k in (5, 7):
+        rows.append(['rel_diff_np2_vs_serial'] + [''] * (k - 1) + [g(rows[1][k] / rows[0][k] - 1)] + [''] * (10 - k))
+    wcsv('parallel.csv', ['case', 'ranks', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m', 'Qslope_kg_s_m',
+                          'Qmean_0.08-0.2s', 'steps', 'wall_s', 'max_abs_balanceError'], rows)
+
+# ---- 5. benchmark ----------------------------------------------------------
+rows = []
+for n, np_ in (('bench_serial', 1), ('bench_np2', 2)):
+    if not exists(n): continue
+    d = dat(n); t, e = exectimes(n)
+    m = t >= 0.02
+    wps = (e[m][-1] - e[m][0]) / (t[m][-1] - t[m][0])
+    rows.append([n, np_, ncells(n), g(d['t'][-1]), len(d['t']), g(np.median(np.diff(d['t'])[len(d['t']) // 2:])),
+                 g(wall(n)), g(wall(n) / d['t'][-1]), g(wps), g(1e6 * (e[m][-1] - e[m][0]) / (m.sum() - 1) / ncells(n) * np_)])
+if len(rows) == 2:
+    rows.append(['speed-up serial/np2', '', '', '', '', '', g(rows[0][6] / rows[1][6]), g(rows[0][7] / rows[1][7]),
+                 g(rows[0][8] / rows[1][8]), ''])
+if rows:
+    wcsv('bench.csv', ['case', 'ranks', 'cells', 'tEnd_s', 'steps', 'deltaT_median_2nd_half_s', 'wall_s',
+                       'wall_per_sim_s', 'wall_per_sim_s_t>0.02', 'core_us_per_cell_step_t>0.02'], rows)
