@@ -74,6 +74,7 @@ Description
 #include "fvOptions.H"
 #include "granularViscosityModel.H"
 #include "ForchheimerDrag.H"
+#include "siloFlowModel.H"
 #include "checkedEntries.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -98,6 +99,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+    #include "gasStartup.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
@@ -132,6 +134,7 @@ int main(int argc, char *argv[])
         }
 
         #include "granularDiagnostics.H"
+        #include "gasDiagnostics.H"
 
         runTime.write();
 

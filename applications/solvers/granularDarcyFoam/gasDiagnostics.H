@@ -1,0 +1,27 @@
+// Pore-gas regime at the orifice(s), i.e. the patches where pf is fixed:
+// mean normal pressure gradient, relative gas velocity |w| = K |dpf/dn|,
+// particle Reynolds number and the share of the Forchheimer term, so that
+// the log tells whether Darcy would do.
+if (gasCoupled && runTime.writeTime())
+{
+    const scalar aBed = drag->a(phib.value());
+    const scalar bBed = drag->b(phib.value());
+    forAll(pf.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pfp = pf.boundaryField()[patchi];
+        if (!pfp.fixesValue()) { continue; }
+        const scalarField& magSf = mesh.magSf().boundaryField()[patchi];
+        const scalar S = gSum(magSf);
+        if (S <= 0) { continue; }
+        const scalarField sn(pfp.snGrad());
+        const scalarField& Kp = Kpf.boundaryField()[patchi];
+        const scalar gradN = gSum(sn*magSf)/S;
+        const scalar w = gSum(Kp*mag(sn)*magSf)/S;
+        Info<< "Pore gas at " << pfp.patch().name() << ": mean dpf/dn "
+            << gradN << " Pa/m (" << gradN/(rhoG.value()*mag(g.value()))
+            << " rho_b g), mean |w| " << w << " m/s, Re_p "
+            << drag->Rep(w) << ", inertial/viscous drag "
+            << bBed*w/aBed
+            << (forchheimer ? "" : " (not applied: gasModel Darcy)") << endl;
+    }
+}
