@@ -18,8 +18,12 @@ if (gasCoupled && runTime.writeTime())
         const scalar gradN = gSum(sn*magSf)/S;
         const scalar w = gSum(Kp*mag(sn)*magSf)/S;
         Info<< "Pore gas at " << pfp.patch().name() << ": mean dpf/dn "
-            << gradN << " Pa/m (" << gradN/(rhoG.value()*mag(g.value()))
-            << " rho_b g), mean |w| " << w << " m/s, Re_p "
+            << gradN << " Pa/m";
+        if (mag(g.value()) > SMALL)
+        {
+            Info<< " (" << gradN/(rhoG.value()*mag(g.value())) << " rho_b g)";
+        }
+        Info<< ", mean |w| " << w << " m/s, Re_p "
             << drag->Rep(w) << ", inertial/viscous drag "
             << bBed*w/aBed
             << (forchheimer ? "" : " (not applied: gasModel Darcy)") << endl;
