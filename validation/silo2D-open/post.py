@@ -60,7 +60,7 @@ def wcsv(fn, hdr, rows):
 g = lambda x: float('%.5g' % x)
 
 # ---- 1. scaling ------------------------------------------------------------
-Ds = [D for D in (6, 10, 14) if exists('scale_D%d' % D)]
+Ds = [D for D in (4, 6, 8, 10, 12, 14) if exists('scale_D%d' % D)]
 if Ds:
     rows, Qs = [], []
     for D in Ds:
@@ -70,9 +70,9 @@ if Ds:
         C = Q / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)
         rows.append([D, 60, 80, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)),
                      g(Q), g(s.get('Q', np.nan)), g(s.get('QStd', np.nan)), g(s.get('QHalvesDiff', np.nan)),
-                     g(wmean(d, 0.08, 0.15)), g(C), g(wall(n))])
+                     g(wmean(d, 0.1, 0.2)), g(C), g(wall(n))])
     wcsv('scaling.csv', ['D_mm', 'L_mm', 'fill_mm', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m',
-                         'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.08-0.15s', 'C_for_n1.5', 'wall_s'], rows)
+                         'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.1-0.2s', 'C_for_n1.5', 'wall_s'], rows)
     Dm = np.array(Ds) * 1e-3; Qs = np.array(Qs)
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     if len(Ds) >= 2:
@@ -99,7 +99,7 @@ if Ds:
     fig.tight_layout(); fig.savefig(os.path.join(here, 'scaling.png'), dpi=120)
 
 # ---- 2. fill height --------------------------------------------------------
-cases2 = [(n, L) for n, L in (('scale_D10', 60), ('fill_D10_h40', 60), ('balance', 40)) if exists(n)]
+cases2 = [(n, L) for n, L in (('scale_D10', 60), ('fill_D10_h50', 60), ('balance', 40)) if exists(n)]
 if cases2:
     fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     rows = []
@@ -146,7 +146,7 @@ rows = []
 for n, np_ in (('bench_serial', 1), ('bench_np2', 2)):
     if not exists(n): continue
     d = dat(n); t, e = exectimes(n)
-    m = t >= 0.02
+    m = t >= 0.04
     wps = (e[m][-1] - e[m][0]) / (t[m][-1] - t[m][0])
     rows.append([n, np_, ncells(n), g(d['t'][-1]), len(d['t']), g(np.median(np.diff(d['t'])[len(d['t']) // 2:])),
                  g(wall(n)), g(wall(n) / d['t'][-1]), g(wps), g(1e6 * (e[m][-1] - e[m][0]) / (m.sum() - 1) / ncells(n) * np_)])
@@ -155,4 +155,4 @@ if len(rows) == 2:
                  g(rows[0][8] / rows[1][8]), ''])
 if rows:
     wcsv('bench.csv', ['case', 'ranks', 'cells', 'tEnd_s', 'steps', 'deltaT_median_2nd_half_s', 'wall_s',
-                       'wall_per_sim_s', 'wall_per_sim_s_t>0.02', 'core_us_per_cell_step_t>0.02'], rows)
+                       'wall_per_sim_s', 'wall_per_sim_s_t>0.04', 'core_us_per_cell_step_t>0.04'], rows)

@@ -9,7 +9,7 @@ Needs `. /work/main/etc/bashrc` (done here if WM_PROJECT_DIR is unset).
 import os, sys, subprocess, shutil, time, re, math
 here = os.path.dirname(os.path.abspath(__file__))
 runs = os.path.join(here, 'runs')
-ref = os.path.join(here, '..', 'silo2D-stability', 'case')
+ref = os.path.join(here, 'template')   # frozen copy of ../silo2D-stability/case (3ee5fc1)
 RHO, G, T = 1500.0, 9.81, 1e-3   # bulk density, gravity, cell thickness [m]
 
 HDR = 'FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n'
@@ -82,11 +82,6 @@ functions
 }
 """ % (endTime, endTime, maxCo, maxCo)
     open(os.path.join(c, 'system/controlDict'), 'w').write(cd)
-    fs = open(os.path.join(c, 'system/fvSolution')).read()
-    fs = re.sub(r'p_rgh \{[^}]*\}', 'p_rgh { solver GAMG; smoother DIC; tolerance 1e-8; relTol 0.01; }', fs, count=1)
-    fs = fs.replace('nCorrectors 2;', 'nCorrectors 1;')
-    fs = fs.replace('transposeStabilisation 1;', 'transposeStabilisation 1; pressureCoupling projection;')
-    open(os.path.join(c, 'system/fvSolution'), 'w').write(fs)
     open(os.path.join(c, 'system/decomposeParDict'), 'w').write(
         HDR % 'decomposeParDict' + 'numberOfSubdomains 2;\nmethod simple;\n'
         'simpleCoeffs { n (2 1 1); delta 0.001; }\n')
@@ -102,18 +97,22 @@ def run(c, np=1):
         w = sh('mpirun -np %d --oversubscribe granularDarcyFoam -parallel' % np,
                c, 'log.granularDarcyFoam')
     open(os.path.join(c, 'wall.txt'), 'w').write('%.2f\n' % w)
+    b = subprocess.run('md5sum $(which granularDarcyFoam) $FOAM_USER_LIBBIN/*.so 2>/dev/null; '
+                       'ls -l --time-style=full-iso $(which granularDarcyFoam); uptime',
+                       shell=True, capture_output=True, text=True, executable='/bin/bash').stdout
+    open(os.path.join(c, 'build.txt'), 'w').write(b)
     print('%s: %.1f s wall' % (os.path.basename(c), w), flush=True)
     return w
 
 # ---- case definitions (mm) -------------------------------------------------
-SCALING = [('scale_D%d' % D, dict(L=60, H=90, D=D, fill=80, dx=1, endTime=0.15))
-           for D in (6, 10, 14)]
-FILL = [('fill_D10_h40', dict(L=60, H=90, D=10, fill=40, dx=1, endTime=0.15))]
+SCALING = [('scale_D%d' % D, dict(L=60, H=90, D=D, fill=80, dx=1, endTime=0.2))
+           for D in (4, 6, 8, 10, 12, 14)]
+FILL = [('fill_D10_h50', dict(L=60, H=90, D=10, fill=50, dx=1, endTime=0.2))]
 BALANCE = [('balance', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.5))]
 PARALLEL = [('par_serial', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2)),
             ('par_np2', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2))]
-BENCH = [('bench_serial', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.05)),
-         ('bench_np2', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.05))]
+BENCH = [('bench_serial', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1)),
+         ('bench_np2', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1))]
 STEPS = dict(scaling=SCALING, fill=FILL, balance=BALANCE, parallel=PARALLEL, bench=BENCH)
 
 def do(step):
