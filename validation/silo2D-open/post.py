@@ -32,18 +32,22 @@ def wall(name):
     return float(open(os.path.join(runs, name, 'wall.txt')).read())
 
 def exectimes(name):
-    """(time, ExecutionTime) pairs from the log."""
-    t, e, cur = [], [], None
+    """(time, ExecutionTime = CPU s of the master, ClockTime = wall s) from the log."""
+    t, e, w, cur = [], [], [], None
     for l in open(os.path.join(runs, name, 'log.granularDarcyFoam')):
         if l.startswith('Time = '): cur = float(l.split()[2])
         elif l.startswith('ExecutionTime') and cur is not None:
-            t.append(cur); e.append(float(l.split()[2])); cur = None
-    return np.array(t), np.array(e)
+            s = l.split(); t.append(cur); e.append(float(s[2])); w.append(float(s[6])); cur = None
+    return np.array(t), np.array(e), np.array(w)
 
 def ncells(name):
     for l in open(os.path.join(runs, name, 'log.blockMesh')):
         m = re.search(r'nCells:\s*(\d+)', l)
         if m: return int(m.group(1))
+
+def load(name):
+    try: return open(os.path.join(runs, name, 'build.txt')).read().split('load average:')[1].split(',')[0].strip()
+    except Exception: return ''
 
 def wmean(d, t0, t1):
     m = (d['t'] >= t0) & (d['t'] <= t1)
@@ -60,43 +64,59 @@ def wcsv(fn, hdr, rows):
 g = lambda x: float('%.5g' % x)
 
 # ---- 1. scaling ------------------------------------------------------------
-Ds = [D for D in (4, 6, 8, 10, 12, 14) if exists('scale_D%d' % D)]
-if Ds:
-    rows, Qs = [], []
-    for D in Ds:
-        n = 'scale_D%d' % D; s = steady(n); d = dat(n)
-        Q = s.get('QMean', float('nan'))
-        Qs.append(Q)
-        C = Q / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)
-        rows.append([D, 60, 80, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)),
-                     g(Q), g(s.get('Q', np.nan)), g(s.get('QStd', np.nan)), g(s.get('QHalvesDiff', np.nan)),
-                     g(wmean(d, 0.1, 0.2)), g(C), g(wall(n))])
-    wcsv('scaling.csv', ['D_mm', 'L_mm', 'fill_mm', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m',
-                         'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.1-0.2s', 'C_for_n1.5', 'wall_s'], rows)
-    Dm = np.array(Ds) * 1e-3; Qs = np.array(Qs)
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    if len(Ds) >= 2:
-        n_, b_ = np.polyfit(np.log(Dm), np.log(Qs), 1)
-        Cfit = math.exp(b_) / (RHO * math.sqrt(G))
-        C15 = np.mean(Qs / (RHO * math.sqrt(G) * Dm ** 1.5))
-        open(os.path.join(here, 'scaling_fit.txt'), 'w').write(
-            'n %.4f\nC(n free) %.4f\nC(n=1.5, mean) %.4f\n' % (n_, Cfit, C15))
-        print('fit: n = %.3f  C = %.3f  C(n=1.5) = %.3f' % (n_, Cfit, C15))
-        DD = np.linspace(Dm.min() * 0.8, Dm.max() * 1.2, 50)
-        ax[0].loglog(DD * 1e3, Cfit * RHO * math.sqrt(G) * DD ** n_, 'k-',
-                     label='fit: Q = %.2f rho sqrt(g) D^%.3f' % (Cfit, n_))
-        ax[0].loglog(DD * 1e3, 1.5 * RHO * math.sqrt(G) * DD ** 1.5, 'g--', label='C = 1.5, n = 1.5 (notes)')
-    ax[0].loglog(Dm * 1e3, Qs, 'ro', label='granularDarcyFoam, L = 60 mm')
-    ax[0].set_xlabel('D [mm]'); ax[0].set_ylabel('steady Q [kg/s per m]'); ax[0].legend(fontsize=8)
-    ax[0].set_title('D^{3/2} scaling (2D, 1 mm cells)')
-    for D in Ds:
-        d = dat('scale_D%d' % D); ax[1].plot(d['t'], d['Qi'], lw=0.7, label='D = %d mm' % D)
-        s = steady('scale_D%d' % D)
-        if s.get('found') == 'yes':
-            ax[1].hlines(s['QMean'], s['tStart'], s['tEnd'], colors='k', lw=1.5)
-    ax[1].set_xlabel('t [s]'); ax[1].set_ylabel('Q_i [kg/s per m]'); ax[1].legend(fontsize=8)
-    ax[1].set_title('Q_i(t); black: steady window mean')
-    fig.tight_layout(); fig.savefig(os.path.join(here, 'scaling.png'), dpi=120)
+QKEY = 'QMean of the steady window of orificeMassFlow'
+for PRE, SUF, DX in (('scale_D', '', 1.0), ('scaleFine_D', '_fine', 0.5)):
+  Ds = [D for D in (4, 6, 8, 10, 12, 14) if exists(PRE + '%d' % D)]
+  if Ds:
+      rows, Qs = [], []
+      for D in Ds:
+          n = PRE + '%d' % D; s = steady(n); d = dat(n)
+          Q = s.get('QMean', float('nan'))
+          Qs.append(Q)
+          C = Q / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)
+          rows.append([D, DX, 60, 80, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)),
+                       g(Q), g(s.get('Q', np.nan)), g(s.get('QStd', np.nan)), g(s.get('QHalvesDiff', np.nan)),
+                       g(wmean(d, 0.1, 0.2)), g(C), g(wall(n))])
+      wcsv('scaling%s.csv' % SUF, ['D_mm', 'dx_mm', 'L_mm', 'fill_mm', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m',
+                           'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.1-0.2s', 'C_for_n1.5', 'wall_s'], rows)
+      Dm = np.array(Ds) * 1e-3; Qs = np.array(Qs)
+      fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+      if len(Ds) >= 2:
+          n_, b_ = np.polyfit(np.log(Dm), np.log(Qs), 1)
+          Cfit = math.exp(b_) / (RHO * math.sqrt(G))
+          C15 = np.mean(Qs / (RHO * math.sqrt(G) * Dm ** 1.5))
+          # Beverloo-type form with n = 1.5: Q^(2/3) linear in D -> C, D0 = k d
+          sl, ic = np.polyfit(Dm, Qs ** (2 / 3), 1)
+          D0 = -ic / sl; CB = sl ** 1.5 / (RHO * math.sqrt(G))
+          txt = ('fit Q = C rho sqrt(g) D^n over D = %s mm (%s)\n'
+                 'n %.4f\nC(n free) %.4f\nC(n=1.5, mean of Q/(rho sqrt(g) D^1.5)) %.4f\n'
+                 'Beverloo form Q = C rho sqrt(g) (D - D0)^1.5: C %.4f  D0 %.3f mm (= %.2f d)\n'
+                 % (Ds, QKEY, n_, Cfit, C15, CB, D0 * 1e3, D0 / 0.5e-3))
+          for sub in ((6, 10, 14), (8, 10, 12, 14)):
+              m = np.isin(Ds, sub)
+              if m.sum() >= 2:
+                  txt += 'n over D = %s mm only: %.4f\n' % (list(sub), np.polyfit(np.log(Dm[m]), np.log(Qs[m]), 1)[0])
+          txt += 'local exponents between neighbours: %s\n' % np.round(np.diff(np.log(Qs)) / np.diff(np.log(Dm)), 3)
+          open(os.path.join(here, 'scaling_fit%s.txt' % SUF), 'w').write(txt)
+          print(txt)
+          DD = np.linspace(Dm.min() * 0.8, Dm.max() * 1.2, 50)
+          ax[0].loglog(DD * 1e3, CB * RHO * math.sqrt(G) * np.maximum(DD - D0, 0) ** 1.5, 'b:',
+                       label='Beverloo fit: C = %.2f, D0 = %.2f mm' % (CB, D0 * 1e3))
+          DD = np.linspace(Dm.min() * 0.8, Dm.max() * 1.2, 50)
+          ax[0].loglog(DD * 1e3, Cfit * RHO * math.sqrt(G) * DD ** n_, 'k-',
+                       label='fit: Q = %.2f rho sqrt(g) D^%.3f' % (Cfit, n_))
+          ax[0].loglog(DD * 1e3, 1.5 * RHO * math.sqrt(G) * DD ** 1.5, 'g--', label='C = 1.5, n = 1.5 (notes)')
+      ax[0].loglog(Dm * 1e3, Qs, 'ro', label='granularDarcyFoam, L = 60 mm, dx = %g mm' % DX)
+      ax[0].set_xlabel('D [mm]'); ax[0].set_ylabel('steady Q [kg/s per m]'); ax[0].legend(fontsize=8)
+      ax[0].set_title('D^{3/2} scaling (2D, %g mm cells)' % DX)
+      for D in Ds:
+          d = dat(PRE + '%d' % D); ax[1].plot(d['t'], d['Qi'], lw=0.7, label='D = %d mm' % D)
+          s = steady(PRE + '%d' % D)
+          if s.get('found') == 'yes':
+              ax[1].hlines(s['QMean'], s['tStart'], s['tEnd'], colors='k', lw=1.5)
+      ax[1].set_xlabel('t [s]'); ax[1].set_ylabel('Q_i [kg/s per m]'); ax[1].legend(fontsize=8)
+      ax[1].set_title('Q_i(t); black: steady window mean')
+      fig.tight_layout(); fig.savefig(os.path.join(here, 'scaling%s.png' % SUF), dpi=120)
 
 # ---- 2. fill height --------------------------------------------------------
 cases2 = [(n, L) for n, L in (('scale_D10', 60), ('fill_D10_h50', 60), ('balance', 40)) if exists(n)]
@@ -135,24 +155,26 @@ if exists('par_serial') and exists('par_np2'):
     for n, np_ in (('par_serial', 1), ('par_np2', 2)):
         d = dat(n); s = steady(n)
         rows.append([n, np_, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)), g(s.get('QMean', np.nan)),
-                     g(s.get('Q', np.nan)), g(wmean(d, 0.08, 0.2)), len(d['t']), g(wall(n)), g(np.max(np.abs(d['bal'])))])
-    for k in (5, 7):
-        rows.append(['rel_diff_np2_vs_serial'] + [''] * (k - 1) + [g(rows[1][k] / rows[0][k] - 1)] + [''] * (10 - k))
+                     g(s.get('Q', np.nan)), g(wmean(d, 0.08, 0.2)), len(d["t"]), g(wall(n)), g(np.max(np.abs(d["bal"]))), load(n)])
+    for k in (5, 6, 7):
+        rows.append(['rel_diff_np2_vs_serial'] + [''] * (k - 1) + [g(rows[1][k] / rows[0][k] - 1)] + [''] * (11 - k))
     wcsv('parallel.csv', ['case', 'ranks', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m', 'Qslope_kg_s_m',
-                          'Qmean_0.08-0.2s', 'steps', 'wall_s', 'max_abs_balanceError'], rows)
+                          'Qmean_0.08-0.2s', 'steps', 'wall_s', 'max_abs_balanceError', 'load_avg_1min_at_end'], rows)
 
 # ---- 5. benchmark ----------------------------------------------------------
 rows = []
 for n, np_ in (('bench_serial', 1), ('bench_np2', 2)):
     if not exists(n): continue
-    d = dat(n); t, e = exectimes(n)
-    m = t >= 0.04
-    wps = (e[m][-1] - e[m][0]) / (t[m][-1] - t[m][0])
+    d = dat(n); t, e, w = exectimes(n)
+    m = t >= 0.04; ns = m.sum() - 1; span = t[m][-1] - t[m][0]
+    cpu = (e[m][-1] - e[m][0]) / span; clk = (w[m][-1] - w[m][0]) / span
     rows.append([n, np_, ncells(n), g(d['t'][-1]), len(d['t']), g(np.median(np.diff(d['t'])[len(d['t']) // 2:])),
-                 g(wall(n)), g(wall(n) / d['t'][-1]), g(wps), g(1e6 * (e[m][-1] - e[m][0]) / (m.sum() - 1) / ncells(n) * np_)])
+                 g(wall(n)), g(wall(n) / d['t'][-1]), g(clk), g(cpu), g(1e6 * (e[m][-1] - e[m][0]) / ns / ncells(n) * np_),
+                 load(n)])
 if len(rows) == 2:
-    rows.append(['speed-up serial/np2', '', '', '', '', '', g(rows[0][6] / rows[1][6]), g(rows[0][7] / rows[1][7]),
-                 g(rows[0][8] / rows[1][8]), ''])
+    rows.append(['ratio serial/np2', '', '', '', '', '', g(rows[0][6] / rows[1][6]), g(rows[0][7] / rows[1][7]),
+                 g(rows[0][8] / rows[1][8]), g(rows[0][9] / rows[1][9]), '', ''])
 if rows:
     wcsv('bench.csv', ['case', 'ranks', 'cells', 'tEnd_s', 'steps', 'deltaT_median_2nd_half_s', 'wall_s',
-                       'wall_per_sim_s', 'wall_per_sim_s_t>0.04', 'core_us_per_cell_step_t>0.04'], rows)
+                       'wall_per_sim_s', 'wall_per_sim_s_t>0.04', 'masterCPU_per_sim_s_t>0.04',
+                       'core_us_per_cell_step_t>0.04', 'load_avg_1min_at_end'], rows)
