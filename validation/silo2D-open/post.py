@@ -76,9 +76,9 @@ for PRE, SUF, DX in (('scale_D', '', 1.0), ('scaleFine_D', '_fine', 0.5)):
           C = Q / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)
           rows.append([D, DX, 60, 80, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)),
                        g(Q), g(s.get('Q', np.nan)), g(s.get('QStd', np.nan)), g(s.get('QHalvesDiff', np.nan)),
-                       g(wmean(d, 0.1, 0.2)), g(C), g(wall(n))])
+                       g(wmean(d, 0.08, d['t'][-1])), g(C), g(wall(n))])
       wcsv('scaling%s.csv' % SUF, ['D_mm', 'dx_mm', 'L_mm', 'fill_mm', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m',
-                           'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.1-0.2s', 'C_for_n1.5', 'wall_s'], rows)
+                           'Qslope_kg_s_m', 'QStd_kg_s_m', 'QHalvesDiff', 'Qmean_0.08s-end', 'C_for_n1.5', 'wall_s'], rows)
       Dm = np.array(Ds) * 1e-3; Qs = np.array(Qs)
       fig, ax = plt.subplots(1, 2, figsize=(10, 4))
       if len(Ds) >= 2:
@@ -140,6 +140,25 @@ if cases2:
     ax[1].set_ylabel('mean fill height = remaining/(rho L) [mm]'); ax[1].set_xlabel('t [s]')
     fig.tight_layout(); fig.savefig(os.path.join(here, 'fill.png'), dpi=120)
 
+# ---- 2b. Q against the fill height over the whole discharge (balance run)
+if exists('balance'):
+    d = dat('balance'); h = d['rem'] / (RHO * 40e-3 * T) * 1e3
+    dt = np.diff(np.concatenate([[0], d['t']]))
+    rows = []
+    for hi in range(40, 0, -5):
+        m = (h <= hi) & (h > hi - 5) & (d['t'] > 0.06)   # after the start-up transient
+        if m.sum():
+            rows.append([hi, hi - 5, g(d['t'][m][0]), g(d['t'][m][-1]), m.sum(),
+                         g(np.sum(d['Qi'][m] * dt[m]) / np.sum(dt[m])), g(d['Qi'][m].min()), g(d['Qi'][m].max())])
+    wcsv('fill_bands.csv', ['h_from_mm', 'h_to_mm', 't_from_s', 't_to_s', 'samples', 'Qmean_kg_s_m', 'Qmin_kg_s_m',
+                            'Qmax_kg_s_m'], rows)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    m = d['t'] > 0.06
+    ax.plot(h[m], d['Qi'][m], 'b-')
+    ax.set_xlabel('mean fill height remaining/(rho L) [mm]'); ax.set_ylabel('Q_i [kg/s per m]')
+    ax.set_title('L = 40 mm, D = 10 mm, filled to 40 mm, t > 0.06 s'); ax.invert_xaxis(); ax.grid(alpha=0.3)
+    fig.tight_layout(); fig.savefig(os.path.join(here, 'fill_Q_vs_h.png'), dpi=120)
+
 # ---- 3. mass balance -------------------------------------------------------
 if exists('balance'):
     d = dat('balance'); s = steady('balance')
@@ -163,7 +182,7 @@ if exists('par_serial') and exists('par_np2'):
 
 # ---- 5. benchmark ----------------------------------------------------------
 rows = []
-for n, np_ in (('bench_serial', 1), ('bench_np2', 2)):
+for n, np_ in (('bench_serial', 1), ('bench_np2', 2), ('bench_np2yield', 2)):
     if not exists(n): continue
     d = dat(n); t, e, w = exectimes(n)
     m = t >= 0.04; ns = m.sum() - 1; span = t[m][-1] - t[m][0]
@@ -171,7 +190,7 @@ for n, np_ in (('bench_serial', 1), ('bench_np2', 2)):
     rows.append([n, np_, ncells(n), g(d['t'][-1]), len(d['t']), g(np.median(np.diff(d['t'])[len(d['t']) // 2:])),
                  g(wall(n)), g(wall(n) / d['t'][-1]), g(clk), g(cpu), g(1e6 * (e[m][-1] - e[m][0]) / ns / ncells(n) * np_),
                  load(n)])
-if len(rows) == 2:
+if len(rows) >= 2:
     rows.append(['ratio serial/np2', '', '', '', '', '', g(rows[0][6] / rows[1][6]), g(rows[0][7] / rows[1][7]),
                  g(rows[0][8] / rows[1][8]), g(rows[0][9] / rows[1][9]), '', ''])
 if rows:

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """2D open-top silo validation of granularDarcyFoam (see README.md).
 
-Usage: ./run.py [step ...]   steps: scaling fill balance parallel bench scalingFine post
+Usage: ./run.py [step ...]   steps: scaling fill balance parallel bench benchYield scalingFine post
 (no argument = all, in that order; `post` only re-reads runs/ and writes
 CSV + PNG).  Runs go to runs/ (git-ignored), ONE simulation at a time.
 Needs `. /work/main/etc/bashrc` (done here if WM_PROJECT_DIR is unset).
@@ -89,12 +89,12 @@ functions
     sh('setFields', c, 'log.setFields')
     return c
 
-def run(c, np=1):
+def run(c, np=1, mpiopts=''):
     if np == 1:
         w = sh('granularDarcyFoam', c, 'log.granularDarcyFoam')
     else:
         sh('decomposePar -force', c, 'log.decomposePar')
-        w = sh('mpirun -np %d --oversubscribe granularDarcyFoam -parallel' % np,
+        w = sh('mpirun -np %d --oversubscribe %s granularDarcyFoam -parallel' % (np, mpiopts),
                c, 'log.granularDarcyFoam')
     open(os.path.join(c, 'wall.txt'), 'w').write('%.2f\n' % w)
     b = subprocess.run('md5sum $(which granularDarcyFoam) $FOAM_USER_LIBBIN/*.so 2>/dev/null; '
@@ -107,25 +107,31 @@ def run(c, np=1):
 # ---- case definitions (mm) -------------------------------------------------
 SCALING = [('scale_D%d' % D, dict(L=60, H=90, D=D, fill=80, dx=1, endTime=0.2))
            for D in (4, 6, 8, 10, 12, 14)]
-SCALING_FINE = [('scaleFine_D%d' % D, dict(L=60, H=90, D=D, fill=80, dx=0.5, endTime=0.2))
-                for D in (6, 10, 14)]     # grid check at 0.5 mm cells
+SCALING_FINE = [('scaleFine_D%d' % D, dict(L=60, H=90, D=D, fill=80, dx=0.5, endTime=0.12))
+                for D in (6, 14, 10)]     # grid check at 0.5 mm cells (shorter: 8x the cost)
 FILL = [('fill_D10_h50', dict(L=60, H=90, D=10, fill=50, dx=1, endTime=0.2))]
 BALANCE = [('balance', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=1.0))]
 PARALLEL = [('par_serial', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2)),
             ('par_np2', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2))]
 BENCH = [('bench_serial', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1)),
          ('bench_np2', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1))]
-STEPS = dict(scaling=SCALING, scalingFine=SCALING_FINE, fill=FILL, balance=BALANCE, parallel=PARALLEL, bench=BENCH)
+# same as bench_np2, but OpenMPI ranks yield the core while waiting (they
+# busy-poll by default, which is very costly on an oversubscribed machine)
+BENCH_YIELD = [('bench_np2yield', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1))]
+STEPS = dict(benchYield=BENCH_YIELD, scaling=SCALING, scalingFine=SCALING_FINE, fill=FILL, balance=BALANCE, parallel=PARALLEL, bench=BENCH)
 
 def do(step):
     for name, p in STEPS[step]:
         c = make_case(name, **p)
-        run(c, 2 if name.endswith('np2') else 1)
+        if name.endswith('np2yield'):
+            run(c, 2, '--mca mpi_yield_when_idle 1')
+        else:
+            run(c, 2 if name.endswith('np2') else 1)
 
 if __name__ == '__main__':
     if not os.environ.get('WM_PROJECT_DIR'):
         sys.exit('source /work/main/etc/bashrc first')
-    steps = sys.argv[1:] or ['scaling', 'fill', 'balance', 'parallel', 'bench', 'scalingFine', 'post']
+    steps = sys.argv[1:] or ['scaling', 'fill', 'balance', 'parallel', 'scalingFine', 'bench', 'benchYield', 'post']
     for s in steps:
         if s == 'post':
             subprocess.run(['/usr/bin/python3', os.path.join(here, 'post.py')], check=True)
