@@ -79,6 +79,34 @@ def profile(res, qname="0.5"):
     return Z, P, np.array(ts), min(zsurf)/L, s
 
 
+def orificeA(res, name):
+    """Fig. 6(b): plateau-mean dpf/dz (units rho g) at the orifice (first cell
+    row over it, pf(0) = 0) and over the half disk r < D/2 above it, divided
+    by the Eq. (20) value eta_f v_rel/kappa_v = (Qair* - Q*) L/(zeta D)."""
+    case = os.path.join(here, "runs", "r%d_%s" % (res, name))
+    s = steady(case)
+    C = read_internal(os.path.join(case, "0", "C"))
+    xs, zs = np.unique(np.round(C[:, 0], 9)), np.unique(np.round(C[:, 2], 9))
+    ix = np.searchsorted(xs, np.round(C[:, 0], 9)); iz = np.searchsorted(zs, np.round(C[:, 2], 9))
+    times = sorted(float(t) for t in os.listdir(case)
+                   if re.match(r"^[0-9.e-]+$", t) and float(t) > 0
+                   and os.path.exists(os.path.join(case, t, "pf")))
+    ts = [t for t in times if s["tStart"] <= t <= s["tEnd"]]
+    go, gz = [], []
+    X, Zg = np.meshgrid(xs, zs, indexing="ij")
+    onOr = np.abs(xs) < D/2
+    zone = np.hypot(X, Zg) < D/2
+    for t in ts:
+        pf = read_internal(os.path.join(case, "%g" % t, "pf"))
+        F = np.zeros((len(xs), len(zs))); F[ix, iz] = pf
+        go.append(np.mean(F[onOr, 0]/zs[0]))
+        G = np.gradient(F, zs, axis=1)
+        gz.append(np.mean(G[zone]))
+    Qs = s["Q"]/Qscale
+    ref = (float(name) - Qs)*L/(R.zeta*D)*rho*g
+    return np.mean(go)/ref, np.mean(gz)/ref, len(ts)
+
+
 def fits(Z, P, zsurf_min):
     Dl = D/L
     near = Z <= 0.25*Dl + 1e-12              # cells within D/4 of the floor
@@ -117,6 +145,16 @@ if __name__ == "__main__":
             e1, e68, Qs/e68 - 1, Qs/e1 - 1))
         if name != "none":
             pts.append((qa, Qs))
+    lines[0] += ",A_orifice,A_zoneD2"
+    for i, (name, s_) in enumerate(rows):
+        if name == "none":
+            lines[i + 1] += ",,"
+            continue
+        try:
+            Ao, Az, n = orificeA(a.res, name)
+            lines[i + 1] += ",%.3f,%.3f" % (Ao, Az)
+        except Exception as e:  # noqa
+            lines[i + 1] += ",,"
     csv = os.path.join(here, "results_r%d.csv" % a.res)
     open(csv, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -143,7 +181,9 @@ if __name__ == "__main__":
     # Fig. 5(b)-like
     plt.figure(figsize=(5, 4))
     plines = ["res,Qair_star,Q_star,n_times,t0,t1,near_slope,far_slope,far_intercept,"
-              "ratio,z_transition_over_D,Darcy_far_slope_(Qair*-Q*)/zeta"]
+              "ratio,z_transition_over_D,Darcy_far_slope_(Qair*-Q*)/zeta,"
+              "orifice_mean_slope,ratio_orifice_mean,z_transition_orifice_mean_over_D,"
+              "Eq20_slope_4(Qair*-Q*)"]
     for r in [int(x) for x in a.profile_res.split(",")]:
         case = os.path.join(here, "runs", "r%d_0.5" % r)
         s = steady(case)
@@ -155,12 +195,20 @@ if __name__ == "__main__":
         np.savetxt(os.path.join(here, "profile_r%d_Qair0.5.csv" % r),
                    np.c_[Z, P], delimiter=",", header="z_over_L,pf_over_rhogL",
                    comments="")
-        plines.append("%d,0.5,%.5f,%d,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f" % (
-            r, Qs, len(ts), ts[0], ts[-1], kn, kf, cf, kn/kf, ztr*L/D, 0.5 - Qs))
+        Ao, Az, n = orificeA(r, "0.5")
+        k20 = (0.5 - Qs)*L/(R.zeta*D)
+        ko = Ao*k20                 # orifice-mean dpf/dz, units rho g
+        zo = cf/(ko - kf)
+        plines.append("%d,0.5,%.5f,%d,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%.3f,%.3f,%.4f" % (
+            r, Qs, len(ts), ts[0], ts[-1], kn, kf, cf, kn/kf, ztr*L/D, 0.5 - Qs,
+            ko, ko/kf, zo*L/D, k20))
         plt.plot(Z, P, "o" if r == 32 else ".", ms=3, label="%d cells/L" % r)
         zz = np.linspace(0, Z.max(), 50)
         plt.plot(zz[zz < 0.3], kn*zz[zz < 0.3], "k--", lw=1,
-                 label="near fit %.3f z (%d)" % (kn, r))
+                 label="centre-line near fit %.3f z (%d)" % (kn, r))
+        if r == 32:
+            plt.plot(zz[zz < 0.3], ko*zz[zz < 0.3], "g:", lw=1.5,
+                     label="orifice-mean gradient %.3f z" % ko)
         plt.plot(zz, kf*zz + cf, "r-.", lw=1,
                  label="far fit %.3f z + %.3f (%d)" % (kf, cf, r))
     plt.xlabel("z / L"); plt.ylabel(r"$p^f/\rho g L$ (centre line, plateau mean)")

@@ -33,7 +33,7 @@ def sub(path, old, new):
     open(path, "w").write(s.replace(old, new))
 
 
-def build(res, name, H, fill, endTime, write):
+def build(res, name, H, fill, endTime, write, pfGAMG=False):
     case = os.path.join(here, "runs", "r%d_%s" % (res, name))
     if os.path.isdir(case):
         shutil.rmtree(case)
@@ -44,10 +44,6 @@ def build(res, name, H, fill, endTime, write):
     assert nSide*2 + nOr == res, (nSide, nOr)
     nz = int(round(H*L/dx))
     x = [-L/2*1e3, -D/2*1e3, D/2*1e3, L/2*1e3]; z = nz*dx*1e3
-    v = []
-    for y in (-0.5, 0.5):
-        for zz in (0, z):
-            pass
     verts = []
     for y in (-0.5, 0.5):
         for zz in (0.0, z):
@@ -93,6 +89,9 @@ blocks
     fs = os.path.join(case, "system", "fvSolution")
     sub(fs, "transposeStabilisation 1;",
         "transposeStabilisation 1; pressureCoupling projection;")
+    if pfGAMG:   # same tolerance, fewer iterations on fine meshes
+        sub(fs, "pf { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }",
+            "pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }")
     return case, Qair
 
 
@@ -118,13 +117,15 @@ if __name__ == "__main__":
     ap.add_argument("--H", type=float, default=2.5)
     ap.add_argument("--fill", type=float, default=2.4)
     ap.add_argument("--write", type=float, default=0.02)
+    ap.add_argument("--pfGAMG", action="store_true",
+                    help="GAMG instead of PCG for pf (same tolerance 1e-10)")
     a = ap.parse_args()
     if not os.environ.get("WM_PROJECT_DIR"):
         sys.exit("source /work/main/etc/bashrc first")
     print("L %.4g m D %.4g m sqrt(gL^3) %.5g m2/s etaMax %.5g etaMin %.4g "
           "kappaV %.5g m2" % (L, D, sgL3, etaMax, etaMin, kappaV))
     for name in a.cases.split(","):
-        case, Qair = build(a.res, name, a.H, a.fill, a.endTime, a.write)
+        case, Qair = build(a.res, name, a.H, a.fill, a.endTime, a.write, a.pfGAMG)
         print("case %s: Qair %.5g m3/s (1 mm slice)" % (case, Qair)); sys.stdout.flush()
         run(case)
         sf = os.path.join(case, "postProcessing", "discharge", "0", "steadyFlow.dat")
