@@ -118,6 +118,25 @@ for PRE, SUF, DX in (('scale_D', '', 1.0), ('scaleFine_D', '_fine', 0.5)):
       ax[1].set_title('Q_i(t); black: steady window mean')
       fig.tight_layout(); fig.savefig(os.path.join(here, 'scaling%s.png' % SUF), dpi=120)
 
+# ---- 1b. grid check: same window 0.08-0.12 s on both grids ------------------
+rows = []
+for D in (6, 10, 14):
+    if exists('scaleFine_D%d' % D):
+        qc = wmean(dat('scale_D%d' % D), 0.08, 0.12); qf = wmean(dat('scaleFine_D%d' % D), 0.08, 0.12)
+        rows.append([D, g(qc), g(qf), g(qf / qc - 1), g(qc / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)),
+                     g(qf / (RHO * math.sqrt(G) * (D * 1e-3) ** 1.5)), g(wall('scaleFine_D%d' % D))])
+if rows:
+    wcsv('scaling_grid.csv', ['D_mm', 'Q_1mm_0.08-0.12s', 'Q_0.5mm_0.08-0.12s', 'rel_diff', 'C_1mm', 'C_0.5mm',
+                              'wall_0.5mm_s'], rows)
+    if len(rows) >= 2:
+        Dg = np.array([r[0] for r in rows]) * 1e-3
+        txt = ''
+        for k, lab in ((1, '1 mm'), (2, '0.5 mm')):
+            q = np.array([r[k] for r in rows])
+            txt += 'window 0.08-0.12 s, dx %s, D = %s mm: n = %.4f\n' % (lab, [r[0] for r in rows],
+                                                                      np.polyfit(np.log(Dg), np.log(q), 1)[0])
+        open(os.path.join(here, 'scaling_grid_fit.txt'), 'w').write(txt); print(txt)
+
 # ---- 2. fill height --------------------------------------------------------
 cases2 = [(n, L) for n, L in (('scale_D10', 60), ('fill_D10_h50', 60), ('balance', 40)) if exists(n)]
 if cases2:
