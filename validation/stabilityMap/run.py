@@ -37,6 +37,7 @@ def run(name, edits, endTime=0.2, refine=1, timeout=600):
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(base, case)
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    edits = [(("0/pf" if f == "0.orig/pf" else f), p, r) for f, p, r in edits]
     if refine > 1:
         blockmesh_refine(case, refine)
     sub(os.path.join(case, "system/controlDict"), r"endTime [0-9.e-]+;", f"endTime {endTime};")
@@ -67,11 +68,19 @@ def run(name, edits, endTime=0.2, refine=1, timeout=600):
         res["steady"] = d.get("found")
         if d.get("found") == "yes":
             res.update(Q=float(d["Q"]), halves=float(d["QHalvesDiff"]), Qstd=float(d["QStd"]))
+    it = [int(x) for x in re.findall(r"Forchheimer\): ([0-9]+) Picard", logtxt)]
+    if it:
+        res["picardMax"] = max(it)
+        res["picardMean"] = round(float(np.mean(it)), 1)
+        res["picardWarn"] = logtxt.count("Forchheimer iterations did not converge")
+    rep = re.findall(r"Re_p ([0-9.e+-]+), inertial/viscous drag ([0-9.e+-]+)", logtxt)
+    if rep:
+        res["Rep"], res["inertialShare"] = float(rep[-1][0]), float(rep[-1][1])
     m = re.findall(r"ill-posed share of the granular region ([0-9.e+-]+)", logtxt)
     if m:
         res["illPosed"] = float(m[-1])
     ok = rc == 0 and res.get("steady") == "yes" and abs(res.get("halves", 1)) < 0.05 \
-        and res.get("topOut", 1) == 0
+        and res.get("topOut", 1) < 1e-9
     res["verdict"] = "stable plateau" if ok else ("failed" if rc != 0 else "no plateau")
     print(name, {k: v for k, v in res.items() if k != "name"}, flush=True)
     return res
@@ -83,13 +92,21 @@ studies = {
         ("PISO 1/A, nCorrectors 2", [(FS, r"nCorrectors 1;", "nCorrectors 2; pressureCoupling PISO;")]),
     ],
     "etaMax": [(f"etaMax {k:g} rho sqrt(gL3)", [(GP, r"^etaMax [0-9.e+-]+;", f"etaMax {k*rhoScale:.6g};")])
-               for k in (1, 10, 100, 1000, 10000)],
+               for k in (0.01, 0.1, 1, 10, 100, 1000, 10000)],
     "Courant": [(f"maxCo {c:g}", [(CD, r"maxCo [0-9.]+; maxAlphaCo [0-9.]+;", f"maxCo {c}; maxAlphaCo {c};")])
                 for c in (0.1, 0.2, 0.5, 1, 2)],
     "transpose": [("transposeStabilisation 0", [(FS, r"transposeStabilisation 1;", "transposeStabilisation 0;")])],
     "rheology": [(f"{law}, dx {2/r:g} mm", [(GP, r"granularViscosityModel muI;", f"granularViscosityModel {law};"),
                                             (GP, r"muICoeffs", f"{law}Coeffs")] if law != "muI" else [], r)
-                 for r in (1, 2) for law in ("muI", "BarkerGray")],
+                 for r in (1, 2, 4) for law in ("muI", "BarkerGray")],
+    # Forchheimer at high particle Reynolds number, the smallest and largest
+    # beads of the paper, the highest air flow: Qair through the 1 mm slice
+    # of 2e-5 m3/s is ~ 50 L/min scaled to a 60 mm silo's section per mm
+    "gas": [(f"Forchheimer d {d*1e6:g} um, Qair {q:g}",
+             [("constant/gasProperties", r"gasModel none;", "gasModel Forchheimer;"),
+              ("0/pf", r"Qair constant 0;", f"Qair constant {q};"),
+              (GP, r"^d 0.5e-3;", f"d {d};")])
+            for d in (124e-6, 1347e-6) for q in (0, 5e-6, 2e-5)],
 }
 
 want = sys.argv[1:] or list(studies)
@@ -106,7 +123,8 @@ for st in want:
         res["study"], res["setting"] = st, label
         rows.append(res)
 keys = ["study", "setting", "verdict", "Q", "halves", "Qstd", "QiMax", "QiMin", "balance", "topOut",
-        "alphaMax", "illPosed", "steps", "wall", "rc", "tEnd", "steady", "name"]
+        "alphaMax", "illPosed", "picardMax", "picardMean", "picardWarn", "Rep", "inertialShare",
+        "steps", "wall", "rc", "tEnd", "steady", "name"]
 with open(out, "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
     w.writeheader()

@@ -8,12 +8,16 @@ fvVectorMatrix UEqn
 (
     fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
   - fvm::laplacian(etaf, U)
-  - fvc::div(eta*dev2(T(fvc::grad(U))))
-  - fvm::laplacian(etaStabf, U)
-  + fvc::laplacian(etaStabf, U)
  ==
     fvOptions(rho, U)
 );
+if (viscousTransposed)
+{
+    UEqn -=
+        fvc::div(eta*dev2(T(fvc::grad(U))))
+      + fvm::laplacian(etaStabf, U)
+      - fvc::laplacian(etaStabf, U);
+}
 
 if (wallFriction)
 {

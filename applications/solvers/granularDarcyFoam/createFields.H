@@ -258,6 +258,13 @@ if (pressureCoupling != "projection" && pressureCoupling != "PISO")
 const bool projection(pressureCoupling == "projection");
 Info<< "Pressure coupling: " << pressureCoupling << nl;
 
+// The transposed viscous stress div(eta grad(U)^T) (on by default; off
+// only for diagnosis: it is not negligible where eta varies)
+const bool viscousTransposed
+(
+    pimple.dict().getOrDefault<bool>("viscousTransposed", true)
+);
+
 const scalar transposeStabilisation
 (
     pimple.dict().getOrDefault<scalar>("transposeStabilisation", 1)
