@@ -119,15 +119,11 @@ def fits(Z, P, zsurf_min):
     return kn, kf, cf, ztr, near, far
 
 
-if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--res", type=int, default=32)
-    ap.add_argument("--profile-res", default="32,64")
-    a = ap.parse_args()
-    rows = table(a.res)
+def write_table(res):
+    rows = table(res)
     d = dict(rows)
     if "none" not in d:
-        sys.exit("no uncoupled case")
+        return None, None
     Q0s = d["none"]["Q"]/Qscale
     lines = ["case,gasModel,Qair_star,Qair_m3s_1mm,tStart,tEnd,Q_kgs_per_m,Q_star,"
              "QHalvesDiff,QStd_rel,Qeq23_A1,Qeq23_A068,reldiff_A068,reldiff_A1"]
@@ -151,14 +147,27 @@ if __name__ == "__main__":
             lines[i + 1] += ",,"
             continue
         try:
-            Ao, Az, n = orificeA(a.res, name)
+            Ao, Az, n = orificeA(res, name)
             lines[i + 1] += ",%.3f,%.3f" % (Ao, Az)
         except Exception as e:  # noqa
             lines[i + 1] += ",,"
-    csv = os.path.join(here, "results_r%d.csv" % a.res)
+    csv = os.path.join(here, "results_r%d.csv" % res)
     open(csv, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
+    return Q0s, pts
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--res", type=int, default=32)
+    ap.add_argument("--profile-res", default="32,64")
+    a = ap.parse_args()
+    Q0s, pts = write_table(a.res)
+    if Q0s is None:
+        sys.exit("no uncoupled case")
+    if a.res != 64:
+        write_table(64)          # the 64-cell runs, if their uncoupled case is there
     # Fig. 4(b)-like
     qa = np.linspace(0, 1.1*max(p[0] for p in pts), 200)
     plt.figure(figsize=(5, 4))
