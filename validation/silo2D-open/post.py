@@ -95,7 +95,7 @@ for PRE, SUF, DX in (('scale_D', '', 1.0), ('scaleFine_D', '_fine', 0.5)):
           for sub in ((6, 10, 14), (8, 10, 12, 14)):
               m = np.isin(Ds, sub)
               if m.sum() >= 2:
-                  txt += 'n over D = %s mm only: %.4f\n' % (list(sub), np.polyfit(np.log(Dm[m]), np.log(Qs[m]), 1)[0])
+                  txt += 'n over D = %s mm only: %.4f\n' % ([D for D in Ds if D in sub], np.polyfit(np.log(Dm[m]), np.log(Qs[m]), 1)[0])
           txt += 'local exponents between neighbours: %s\n' % np.round(np.diff(np.log(Qs)) / np.diff(np.log(Dm)), 3)
           open(os.path.join(here, 'scaling_fit%s.txt' % SUF), 'w').write(txt)
           print(txt)
@@ -209,9 +209,9 @@ for n, np_ in (('bench_serial', 1), ('bench_np2', 2), ('bench_np2yield', 2)):
     rows.append([n, np_, ncells(n), g(d['t'][-1]), len(d['t']), g(np.median(np.diff(d['t'])[len(d['t']) // 2:])),
                  g(wall(n)), g(wall(n) / d['t'][-1]), g(clk), g(cpu), g(1e6 * (e[m][-1] - e[m][0]) / ns / ncells(n) * np_),
                  load(n)])
-if len(rows) >= 2:
-    rows.append(['ratio serial/np2', '', '', '', '', '', g(rows[0][6] / rows[1][6]), g(rows[0][7] / rows[1][7]),
-                 g(rows[0][8] / rows[1][8]), g(rows[0][9] / rows[1][9]), '', ''])
+for r in list(rows[1:]):
+    rows.append(['speed-up serial/' + r[0], '', '', '', '', '', g(rows[0][6] / r[6]), g(rows[0][7] / r[7]),
+                 g(rows[0][8] / r[8]), g(rows[0][9] / r[9]), '', ''])
 if rows:
     wcsv('bench.csv', ['case', 'ranks', 'cells', 'tEnd_s', 'steps', 'deltaT_median_2nd_half_s', 'wall_s',
                        'wall_per_sim_s', 'wall_per_sim_s_t>0.04', 'masterCPU_per_sim_s_t>0.04',
