@@ -190,12 +190,14 @@ if exists('balance'):
 # ---- 4. serial vs parallel -------------------------------------------------
 if exists('par_serial') and exists('par_np2'):
     rows = []
-    for n, np_ in (('par_serial', 1), ('par_np2', 2)):
+    for n, np_ in (('par_serial', 1), ('par_np2', 2), ('par_np2yield', 2)):
+        if not exists(n): continue
         d = dat(n); s = steady(n)
         rows.append([n, np_, s.get('found'), g(s.get('tStart', np.nan)), g(s.get('tEnd', np.nan)), g(s.get('QMean', np.nan)),
                      g(s.get('Q', np.nan)), g(wmean(d, 0.08, 0.2)), len(d["t"]), g(wall(n)), g(np.max(np.abs(d["bal"]))), load(n)])
-    for k in (5, 6, 7):
-        rows.append(['rel_diff_np2_vs_serial'] + [''] * (k - 1) + [g(rows[1][k] / rows[0][k] - 1)] + [''] * (11 - k))
+    for r in list(rows[1:]):
+        rows.append(['rel_diff_%s_vs_serial' % r[0], '', '', '', '', g(r[5] / rows[0][5] - 1), g(r[6] / rows[0][6] - 1),
+                     g(r[7] / rows[0][7] - 1), '', g(r[9] / rows[0][9]), '', ''])
     wcsv('parallel.csv', ['case', 'ranks', 'steady_found', 'tStart_s', 'tEnd_s', 'QMean_kg_s_m', 'Qslope_kg_s_m',
                           'Qmean_0.08-0.2s', 'steps', 'wall_s', 'max_abs_balanceError', 'load_avg_1min_at_end'], rows)
 

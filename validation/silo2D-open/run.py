@@ -112,7 +112,8 @@ SCALING_FINE = [('scaleFine_D%d' % D, dict(L=60, H=90, D=D, fill=80, dx=0.5, end
 FILL = [('fill_D10_h50', dict(L=60, H=90, D=10, fill=50, dx=1, endTime=0.2))]
 BALANCE = [('balance', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=1.0))]
 PARALLEL = [('par_serial', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2)),
-            ('par_np2', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2))]
+            ('par_np2', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2)),
+            ('par_np2yield', dict(L=40, H=60, D=10, fill=40, dx=1, endTime=0.2))]
 BENCH = [('bench_serial', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1)),
          ('bench_np2', dict(L=40, H=40, D=10, fill=35, dx=0.625, endTime=0.1))]
 # same as bench_np2, but OpenMPI ranks yield the core while waiting (they
