@@ -177,9 +177,10 @@ if __name__ == "__main__":
              label="granularDarcyFoam, %d cells/L" % a.res)
     plt.axhline(Q0s, color="g", ls=":", label="uncoupled (open top) Q0*")
     for r in (64,):
-        s = steady(os.path.join(here, "runs", "r%d_0.5" % r))
-        if s and s.get("found") == "yes" and r != a.res:
-            plt.plot([0.5], [s["Q"]/Qscale], "m^", ms=8, label="%d cells/L" % r)
+        p64 = [(float(n), s_["Q"]/Qscale) for n, s_ in table(r) if n != "none"]
+        if p64 and r != a.res:
+            plt.plot([p[0] for p in p64], [p[1] for p in p64], "m^", ms=8,
+                     label="%d cells/L" % r)
         s = steady(os.path.join(here, "runs", "r%d_none" % r))
         if s and s.get("found") == "yes" and r != a.res:
             plt.plot([0.0], [s["Q"]/Qscale], "mv", ms=8, label="%d cells/L uncoupled" % r)

@@ -10,5 +10,5 @@ cd "${0%/*}"
     --cases none,0,0.25,0.5,0.75,1.0 | tee sweep32.log
 # resolution check, 64 cells across L (the paper's), H = 2.5 L, fill 2.4 L
 ./run.py --res 64 --H 2.5 --fill 2.4 --endTime 0.3 --pfGAMG \
-    --cases 0.5,none | tee sweep64.log
+    --cases 0.5,none,1.0 | tee sweep64.log
 /usr/bin/python3 post.py --res 32 --profile-res 32,64
