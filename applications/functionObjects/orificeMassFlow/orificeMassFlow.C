@@ -363,7 +363,7 @@ void Foam::functionObjects::orificeMassFlow::writeFileHeader(Ostream& os)
         "Patches",
         flatOutput(wordList(mesh_.boundaryMesh().names(), patchIDs_))
     );
-    writeHeaderValue(os, "Bulk density rho [kg/m3]", rho_);
+    writeHeaderValue(os, "Bulk density rho x scale [kg/m3]", rho_);
     writeHeaderValue(os, "Granular flux", alphaPhiName_);
     writeHeader
     (
@@ -501,7 +501,7 @@ bool Foam::functionObjects::orificeMassFlow::read(const dictionary& dict)
         << "    alpha            " << alphaName_ << nl
         << "    alphaPhi         " << alphaPhiName_ << nl
         << "    phi              " << phiName_ << nl
-        << "    rho              " << rho_ << " kg/m3" << nl
+        << "    rho x scale      " << rho_ << " kg/m3" << nl
         << "    steadyTolerance  " << steadyTolerance_ << nl
         << "    steadyAveraging  " << steadyAveraging_ << nl;
 
