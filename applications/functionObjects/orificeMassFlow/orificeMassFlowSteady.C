@@ -94,7 +94,9 @@ Foam::functionObjects::orificeMassFlow::findSteadyWindow() const
         return w;
     }
 
-    // Positive-flow period: first to last sample above 1e-3 max Q_i
+    // Flow period: first to last sample above a quarter of max Q_i (a
+    // lower threshold lets the trickle from stagnant corners after the
+    // discharge dominate the median)
     const scalar Qmax = max(QHist_);
     if (Qmax <= 0)
     {
@@ -104,7 +106,7 @@ Foam::functionObjects::orificeMassFlow::findSteadyWindow() const
     label first = -1, last = -1;
     for (label i = 0; i < n; ++i)
     {
-        if (QHist_[i] > 1e-3*Qmax)
+        if (QHist_[i] > 0.25*Qmax)
         {
             if (first < 0)
             {
