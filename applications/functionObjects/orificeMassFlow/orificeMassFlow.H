@@ -44,7 +44,8 @@ Description
     is written as \c otherOutflow so that a run losing grains through the
     top shows it.
 
-    At end() the steady window is found: over the positive-flow period,
+    At end() the steady window is found: over the flow period (Q_i above
+    a quarter of its maximum),
     the samples whose running mean of Q_i (over \c steadyAveraging of the
     period) is within \c steadyTolerance of the median Q_i; the longest
     contiguous run of them is the window.  Q is the least-squares slope of
