@@ -144,14 +144,11 @@ void Foam::functionObjects::orificeMassFlow::readDensity
 
     // Geometric scale of the mesh to the whole silo: 360/angle for a wedge,
     // silo thickness/mesh thickness for a 2D slice (default 1)
-    const scalar scale
-    (
-        getOrDefault(dict, "scale", dimless, 1, positive()).value()
-    );
+    scale_ = getOrDefault(dict, "scale", dimless, 1, positive()).value();
 
     if (dict.found("rho"))
     {
-        rho_ = scale*get(dict, "rho", dimDensity, positive()).value();
+        rho_ = get(dict, "rho", dimDensity, positive()).value();
         return;
     }
 
@@ -168,7 +165,7 @@ void Foam::functionObjects::orificeMassFlow::readDensity
     const dimensionedScalar phib(get(gp(), "phib", dimless, fraction()));
     const dimensionedScalar rhoP(get(gp(), "rhoP", dimDensity, positive()));
 
-    rho_ = scale*(phib*rhoP).value();
+    rho_ = (phib*rhoP).value();
 }
 
 
@@ -348,7 +345,7 @@ Foam::scalar Foam::functionObjects::orificeMassFlow::mass
     const volScalarField& alpha
 ) const
 {
-    return rho_*gSum(alpha.primitiveField()*mesh_.V().field());
+    return scale_*rho_*gSum(alpha.primitiveField()*mesh_.V().field());
 }
 
 
@@ -363,7 +360,8 @@ void Foam::functionObjects::orificeMassFlow::writeFileHeader(Ostream& os)
         "Patches",
         flatOutput(wordList(mesh_.boundaryMesh().names(), patchIDs_))
     );
-    writeHeaderValue(os, "Bulk density rho x scale [kg/m3]", rho_);
+    writeHeaderValue(os, "Bulk density rho [kg/m3]", rho_);
+    writeHeaderValue(os, "Mesh-to-silo scale [-]", scale_);
     writeHeaderValue(os, "Granular flux", alphaPhiName_);
     writeHeader
     (
@@ -426,6 +424,7 @@ Foam::functionObjects::orificeMassFlow::orificeMassFlow
     alphaPhiName_("alphaPhi0.grains"),
     phiName_("phi"),
     rho_(0),
+    scale_(1),
     steadyTolerance_(0.1),
     steadyAveraging_(0.05),
     model_(),
@@ -501,7 +500,8 @@ bool Foam::functionObjects::orificeMassFlow::read(const dictionary& dict)
         << "    alpha            " << alphaName_ << nl
         << "    alphaPhi         " << alphaPhiName_ << nl
         << "    phi              " << phiName_ << nl
-        << "    rho x scale      " << rho_ << " kg/m3" << nl
+        << "    rho              " << rho_ << " kg/m3" << nl
+        << "    scale            " << scale_ << nl
         << "    steadyTolerance  " << steadyTolerance_ << nl
         << "    steadyAveraging  " << steadyAveraging_ << nl;
 
@@ -591,12 +591,12 @@ bool Foam::functionObjects::orificeMassFlow::execute()
         if (alphaPhiPtr)
         {
             patchOut[patchi] =
-                rho_*sum(alphaPhiPtr->boundaryField()[patchi]);
+                scale_*rho_*sum(alphaPhiPtr->boundaryField()[patchi]);
         }
         else
         {
             patchOut[patchi] =
-                rho_
+                scale_*rho_
                *sum
                 (
                     alpha.boundaryField()[patchi]

@@ -202,6 +202,9 @@ private:
         //- Bulk density [kg/m3]
         scalar rho_;
 
+        //- Mesh-to-silo factor (360/angle for a wedge, ...)
+        scalar scale_;
+
         //- Relative band of the steady window
         scalar steadyTolerance_;
 
