@@ -14,11 +14,11 @@
         (-ghf*fvc::snGrad(rho) - fvc::snGrad(pf))*mesh.magSf()
     );
 
-    volScalarField rAU("rAU", 1.0/UEqn.A());
-    if (projection)
-    {
-        rAU = runTime.deltaT()/rho;
-    }
+    const volScalarField rAU
+    (
+        "rAU",
+        projection ? runTime.deltaT()/rho : 1.0/UEqn.A()
+    );
     const surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 
     volVectorField HbyA("HbyA", U);
