@@ -7,12 +7,14 @@
            against Q_air and the effective A in 3D;
   lateral: rows 2 and 3 (tutorials/cylinderLateralDisk, cylinderLateralSlot),
            dx 4/2, Q_air = 0, 6, 12, 24 L/min (Fig. 9);
+  axi    : the axisymmetric wedge (tutorials/cylinderBottomDisk/axi) at
+           dx 1 and 2 mm, and dx 1 with Darcy, same end time (ratios);
   parallel: row 1 dx 3/1.5 for 0.05 s, serial then 2 MPI ranks, nothing else
            running (the speed-up).
 Two runs at a time on the 2 cores (except parallel).  End time 0.1 s (the
 steady window starts near 0.01 s).  Writes results.csv; post.py plots.
 
-    validation/row13D/run.py [levels] [sweep] [lateral] [parallel]
+    validation/row13D/run.py [levels] [sweep] [lateral] [parallel] [axi]
 """
 import csv, os, re, shutil, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -21,7 +23,8 @@ top = os.path.abspath(os.path.join(here, "..", ".."))
 runs = os.path.join(here, "runs")
 tuts = {"row1": os.path.join(top, "tutorials", "cylinderBottomDisk", "3D"),
         "row2": os.path.join(top, "tutorials", "cylinderLateralDisk"),
-        "row3": os.path.join(top, "tutorials", "cylinderLateralSlot")}
+        "row3": os.path.join(top, "tutorials", "cylinderLateralSlot"),
+        "axi": os.path.join(top, "tutorials", "cylinderBottomDisk", "axi")}
 
 def sub(path, pat, rep):
     s = open(path).read()
@@ -38,8 +41,9 @@ def run(name, row, qlpm, dx, refine, gas="Forchheimer", endTime=0.1, parallel=Fa
     sub(os.path.join(c, "constant/gasProperties"), r"^gasModel\s+\w+;", f"gasModel {gas};")
     sub(os.path.join(c, "0.orig/pf"), r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};")
     sub(os.path.join(c, "system/controlDict"), r"Qair\s+2e-4;", f"Qair {q};")
-    cmd = ["/usr/bin/time", "-f", "maxRSS %M", "./Allrun", "-dx", str(dx), "-refine", str(refine),
-           "-endTime", str(endTime)] + (["-parallel"] if parallel else [])
+    cmd = ["/usr/bin/time", "-f", "maxRSS %M", "./Allrun", "-dx", str(dx)] \
+        + (["-refine", str(refine)] if refine else []) \
+        + ["-endTime", str(endTime)] + (["-parallel"] if parallel else [])
     t0 = time.time()
     r = subprocess.run(cmd, cwd=c, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     wall = time.time() - t0
@@ -60,6 +64,8 @@ def run(name, row, qlpm, dx, refine, gas="Forchheimer", endTime=0.1, parallel=Fa
         if m:
             res["Rep"], res["inertialShare"] = m[-1]
     cm = os.path.join(c, "log.siloMesh.checkMesh")
+    if not os.path.exists(cm):
+        cm = os.path.join(c, "log.siloMesh")
     if os.path.exists(cm):
         t = open(cm).read()
         m = re.search(r"cells:\s+(\d+)", t); res["cells"] = m.group(1) if m else ""
@@ -76,6 +82,10 @@ if "levels" in want:
              ("row1-dx4", "row1", 12, 4, 2), ("row1-dx6", "row1", 12, 6, 3),
              ("row1-dx4-Darcy", "row1", 12, 4, 2, "Darcy"),
              ("row1-dx3-Darcy", "row1", 12, 3, 1.5, "Darcy")]
+if "axi" in want:
+    # the axisymmetric wedge at the same end time, for ratios from one run
+    jobs += [("axi-dx1", "axi", 12, 1, None), ("axi-dx2", "axi", 12, 2, None),
+             ("axi-dx1-Darcy", "axi", 12, 1, None, "Darcy")]
 if "sweep" in want:
     jobs += [(f"row1-dx4-q{q}", "row1", q, 4, 2) for q in (0, 6, 24)]
 if "lateral" in want:
