@@ -122,6 +122,8 @@ def fitA(name, q0sim, qa, qsim, d=538e-6):
 
 sw3 = {0: R.get("row1-dx4-q0"), 6: R.get("row1-dx4-q6"), 12: R.get("row1-dx4"), 24: R.get("row1-dx4-q24")}
 swA = {q: AX.get(f"sweep-d538-q{q}") for q in (0, 6, 12, 24)}
+if "axi-dx1-q0" in R:          # 0.3 s: the closed-top start is slow
+    swA[0] = R["axi-dx1-q0"]
 out.append("## Row 1: Q against Q_air, and the effective A (d = 538 um)\n")
 out.append("A (and C, i.e. Q0) of Eq. (23) fitted so that the model passes through the simulated "
            "Q at Q_air = 0 and at the given Q_air. The paper's 2D simulations gave A = 0.68; "
@@ -142,6 +144,13 @@ for q in (0, 6, 12, 24):
     out.append(f"| {q} | {1e3*Q3:.2f} | {1e3*QA:.2f} | {100*(Q3/QA-1):+.1f} % | {1e3*Qe:.2f} | "
                f"{A3:.2f} | {C3:.2f} | {AA:.2f} | {CA:.2f} |")
 out.append("")
+out.append("Q_air = 0 runs go to 0.3 s (closed top: the flow starts only once air comes in through "
+           "the orifice); the others to 0.1 s (3D) and 0.12 s (axi, `../row1Axi`).\n")
+extra = [(n, l) for n, l in (("row1-dx3-q0", "3D dx 3 / 1.5 mm"), ("axi-dx1-q0", "axi dx 1 mm"),
+                              ("row1-dx4-q0", "3D dx 4 / 2 mm")) if n in R and R[n].get("Q")]
+if extra:
+    out.append("Q_air = 0 at two resolutions: " + "; ".join(
+        f"{l} {1e3*f(R[n], 'Q'):.2f} g/s (halves differ {100*f(R[n], 'QHalvesDiff'):.1f} %)" for n, l in extra) + ".\n")
 qq = np.linspace(0, 26, 100)
 plt.figure(figsize=(5, 4))
 plt.plot(qq, [1e3*rm.model("cylinderBottomDisk", x/6e4)["Q"] for x in qq], "k-", label="Eq. (23), Table I (paper's fit)")
@@ -190,6 +199,7 @@ out.append("Far: least-squares slope of pf(z) over 30 mm < z < surface - 10 mm. 
            "pf(0) = 0 over z < D/4 = 2.5 mm.\n")
 out.append("| run | t [s] | far dpf/dz [Pa/m] | vs 3856 | near dpf/dz [Pa/m] | vs 58010 | near/far |")
 out.append("|---|---|---|---|---|---|---|")
+cfar = None
 plt.figure(figsize=(5, 4))
 for case, lab in (("row1-dx2", "3D dx 2 / 1 mm"), ("row1-dx4", "3D dx 4 / 2 mm"), ("axi-dx1", "axi dx 1 mm")):
     pr = profile(case)
@@ -198,14 +208,17 @@ for case, lab in (("row1-dx2", "3D dx 2 / 1 mm"), ("row1-dx4", "3D dx 4 / 2 mm")
     z, pf, al, t = pr
     surf = z[al > 0.5].max() if np.any(al > 0.5) else z.max()
     far = (z > 0.03) & (z < surf - 0.01)
-    kf = np.polyfit(z[far], pf[far], 1)[0]
+    kf, cf = np.polyfit(z[far], pf[far], 1)
+    cfar = cfar if "cfar" in globals() and cfar is not None else cf
     near = z < 0.0025
     kn = np.sum(z[near]*pf[near])/np.sum(z[near]**2)
     out.append(f"| {lab} | {t:g} | {kf:.0f} | {100*(kf/3856-1):+.1f} % | {kn:.0f} | {100*(kn/58010-1):+.1f} % | {kn/kf:.1f} |")
     plt.plot(1e3*z, pf, label=lab)
-zz = np.linspace(0, 0.12, 50)
-plt.plot(1e3*zz, 3856*zz, "k:", lw=0.8, label="slope 3856 Pa/m (paper, far)")
-plt.plot(1e3*zz[:5], 58010*zz[:5], "k--", lw=0.8, label="slope 58010 Pa/m (paper, near)")
+zz = np.linspace(0.03, 0.11, 20)
+c0 = cfar if cfar is not None else 0.0
+plt.plot(1e3*zz, c0 + 3856*zz, "k:", lw=1.2, label="slope 3856 Pa/m (paper, far), same intercept as the far fit")
+zn = np.linspace(0, 0.01, 5)
+plt.plot(1e3*zn, 58010*zn, "k--", lw=0.8, label="slope 58010 Pa/m (paper, near)")
 plt.xlabel("z [mm]"); plt.ylabel("pf [Pa]"); plt.legend(fontsize=7)
 plt.title("Row 1, d 538 um, 12 L/min: pf on the axis (Fig. 3b)", fontsize=9)
 plt.tight_layout(); plt.savefig(os.path.join(here, "fig3b_pf_axis.png"), dpi=120); plt.close()

@@ -12,9 +12,11 @@
   parallel: row 1 dx 3/1.5 for 0.05 s, serial then 2 MPI ranks, nothing else
            running (the speed-up).
 Two runs at a time on the 2 cores (except parallel).  End time 0.1 s (the
-steady window starts near 0.01 s).  Writes results.csv; post.py plots.
+steady window starts near 0.01 s), 0.3 s for Q_air = 0 (closed top: the
+flow starts only once air comes in through the orifice); q0 reruns just
+those three.  Writes results.csv; post.py plots.
 
-    validation/row13D/run.py [levels] [sweep] [lateral] [parallel] [axi]
+    validation/row13D/run.py [levels] [sweep] [lateral] [parallel] [axi] [q0] [q0check]
 """
 import csv, os, re, shutil, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -86,10 +88,20 @@ if "axi" in want:
     # the axisymmetric wedge at the same end time, for ratios from one run
     jobs += [("axi-dx1", "axi", 12, 1, None), ("axi-dx2", "axi", 12, 2, None),
              ("axi-dx1-Darcy", "axi", 12, 1, None, "Darcy")]
+# Q_air = 0 with the top closed starts slowly (the air has to come in
+# through the orifice against the grains): those runs go to 0.3 s
+T = lambda q: 0.3 if q == 0 else 0.1
 if "sweep" in want:
-    jobs += [(f"row1-dx4-q{q}", "row1", q, 4, 2) for q in (0, 6, 24)]
+    jobs += [(f"row1-dx4-q{q}", "row1", q, 4, 2, "Forchheimer", T(q)) for q in (0, 6, 24)]
 if "lateral" in want:
-    jobs += [(f"{row}-dx4-q{q}", row, q, 4, 2) for row in ("row2", "row3") for q in (0, 6, 12, 24)]
+    jobs += [(f"{row}-dx4-q{q}", row, q, 4, 2, "Forchheimer", T(q))
+             for row in ("row2", "row3") for q in (0, 6, 12, 24)]
+if "q0" in want and "sweep" not in want and "lateral" not in want:
+    jobs += [(f"{row}-dx4-q0", row, 0, 4, 2, "Forchheimer", 0.3) for row in ("row1", "row2", "row3")]
+if "q0check" in want:
+    # is the 3D/axi gap at Q_air = 0 a resolution effect?
+    jobs += [("row1-dx3-q0", "row1", 0, 3, 1.5, "Forchheimer", 0.3),
+             ("axi-dx1-q0", "axi", 0, 1, None, "Forchheimer", 0.3)]
 os.makedirs(runs, exist_ok=True)
 results = []
 if jobs:
