@@ -27,11 +27,16 @@ for n, lab in [("row1-dx2", "3D dx 2 / refine 1 mm, Forchheimer"),
                ("row1-dx3", "3D dx 3 / 1.5 mm, Forchheimer"),
                ("row1-dx4", "3D dx 4 / 2 mm, Forchheimer (tutorial default)"),
                ("row1-dx6", "3D dx 6 / 3 mm, Forchheimer"),
+               ("row1-dx2-Darcy", "3D dx 2 / 1 mm, Darcy"),
                ("row1-dx3-Darcy", "3D dx 3 / 1.5 mm, Darcy"),
                ("row1-dx4-Darcy", "3D dx 4 / 2 mm, Darcy"),
+               ("row1-dx6-Darcy", "3D dx 6 / 3 mm, Darcy"),
+               ("axi-dx0.5", "axi dx 0.5 mm, Forchheimer"),
                ("axi-dx1", "axi dx 1 mm, Forchheimer (main job)"),
                ("axi-dx2", "axi dx 2 mm, Forchheimer"),
-               ("axi-dx1-Darcy", "axi dx 1 mm, Darcy")]:
+               ("axi-dx0.5-Darcy", "axi dx 0.5 mm, Darcy"),
+               ("axi-dx1-Darcy", "axi dx 1 mm, Darcy"),
+               ("axi-dx2-Darcy", "axi dx 2 mm, Darcy")]:
     if n in R and R[n].get("Q"):
         r = R[n]
         rows.append((lab, n, int(r["cells"] or 0), f(r, "cpu"), f(r, "wall"), f(r, "maxRSS_MB"),
@@ -46,8 +51,11 @@ out.append("|---|---|---|---|---|---|---|---|---|")
 for lab, n, cells, cpu, wall, rss, Q, err, steps, no in rows:
     out.append(f"| {lab} | {cells} | {no} | {steps} | {cpu:.0f} | {cpu/max(steps,1):.3f} | {rss:.0f} | "
                f"{1e3*Q:.2f} | {100*err:+.2f} % |")
+QmD = rm.model("cylinderBottomDisk", 2e-4, darcy=True)["Q"]
 out.append(f"| analytical Eq. (23), Table I row 1 | - | - | - | < 0.01 | - | - | {1e3*Qm:.2f} | "
-           f"{100*(Qm/Qref-1):+.1f} % |\n")
+           f"{100*(Qm/Qref-1):+.1f} % |")
+out.append(f"| analytical Eq. (23), Darcy (`siloFlowRate -darcy`) | - | - | - | < 0.01 | - | - | {1e3*QmD:.2f} | "
+           f"{100*(QmD/Qref-1):+.1f} % |\n")
 
 plt.figure(figsize=(6, 4.2))
 for lab, n, cells, cpu, wall, rss, Q, err, steps, no in rows:
@@ -59,6 +67,8 @@ for lab, n, cells, cpu, wall, rss, Q, err, steps, no in rows:
         col = "C2" if "Darcy" not in n else "C1"
     plt.loglog(cpu, max(abs(err), 1e-4), mk, color=col)
     plt.annotate(n, (cpu, max(abs(err), 1e-4)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+plt.loglog(1e-3, abs(QmD/Qref - 1), "v", color="grey")
+plt.annotate("Eq. (23) Darcy", (1e-3, abs(QmD/Qref - 1)), fontsize=7, xytext=(3, -9), textcoords="offset points")
 plt.loglog(1e-3, abs(Qm/Qref - 1), "k^")
 plt.annotate("Eq. (23)", (1e-3, abs(Qm/Qref - 1)), fontsize=7, xytext=(3, 3), textcoords="offset points")
 plt.axhline(0.02, color="grey", lw=0.5, ls="--")
