@@ -66,11 +66,13 @@ for lab, n, cells, cpu, wall, rss, Q, err, steps, no in rows:
     if n.startswith("axi"):
         col = "C2" if "Darcy" not in n else "C1"
     plt.loglog(cpu, max(abs(err), 1e-4), mk, color=col)
-    plt.annotate(n, (cpu, max(abs(err), 1e-4)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    if "Darcy" not in n:
+        plt.annotate(n, (cpu, max(abs(err), 1e-4)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+plt.text(2, 0.3, "Darcy, every mesh, 3D and axi: -21 to -23 %", fontsize=7, color="C3")
 plt.loglog(1e-3, abs(QmD/Qref - 1), "v", color="grey")
-plt.annotate("Eq. (23) Darcy", (1e-3, abs(QmD/Qref - 1)), fontsize=7, xytext=(3, -9), textcoords="offset points")
+plt.annotate("Eq. (23) Darcy", (1e-3, abs(QmD/Qref - 1)), fontsize=7, xytext=(5, 2), textcoords="offset points")
 plt.loglog(1e-3, abs(Qm/Qref - 1), "k^")
-plt.annotate("Eq. (23)", (1e-3, abs(Qm/Qref - 1)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+plt.annotate("Eq. (23)", (1e-3, abs(Qm/Qref - 1)), fontsize=7, xytext=(5, -8), textcoords="offset points")
 plt.axhline(0.02, color="grey", lw=0.5, ls="--")
 plt.xlabel("solver CPU for 0.1 s of discharge [s]")
 plt.ylabel("|Q / Q(3D dx 2 mm) - 1|")
