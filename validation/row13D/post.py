@@ -194,6 +194,12 @@ for row, preset, col in (("row2", "cylinderLateralDisk", "C0"), ("row3", "cylind
     if pts:
         plt.plot(*zip(*[(q, 1e3*v) for q, v in pts]), "o", color=col, label=f"3D {row}")
 out.append("")
+chk = [(row, R[f"{row}-dx3-q12"], R.get(f"{row}-dx4-q12")) for row in ("row2", "row3")
+       if f"{row}-dx3-q12" in R and R[f"{row}-dx3-q12"].get("Q")]
+if chk:
+    out.append("Mesh check at 12 L/min (dx 3 / refine 1.5 mm against dx 4 / 2 mm): " + "; ".join(
+        f"{row} {1e3*f(a, 'Q'):.2f} g/s against {1e3*f(b, 'Q'):.2f} ({100*(f(b, 'Q')/f(a, 'Q')-1):+.1f} %), "
+        f"{a['cells']} cells, {f(a, 'cpu'):.0f} s CPU" for row, a, b in chk) + ".\n")
 plt.xlabel("Q_air [L/min]"); plt.ylabel("Q [g/s]"); plt.legend(fontsize=7)
 plt.title("Lateral orifices (Fig. 9), d 538 um", fontsize=9)
 plt.tight_layout(); plt.savefig(os.path.join(here, "fig9_lateral.png"), dpi=120); plt.close()

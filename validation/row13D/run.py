@@ -16,7 +16,7 @@ steady window starts near 0.01 s), 0.3 s for Q_air = 0 (closed top: the
 flow starts only once air comes in through the orifice); q0 reruns just
 those three.  Writes results.csv; post.py plots.
 
-    validation/row13D/run.py [levels] [sweep] [lateral] [parallel] [axi] [q0] [q0check] [matrix]
+    validation/row13D/run.py [levels] [sweep] [lateral] [parallel] [axi] [q0] [q0check] [matrix] [lateralLevels]
 """
 import csv, os, re, shutil, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -103,6 +103,9 @@ if "matrix" in want:
     jobs += [("row1-dx2-Darcy", "row1", 12, 2, 1, "Darcy"), ("axi-dx0.5", "axi", 12, 0.5, None),
              ("axi-dx0.5-Darcy", "axi", 12, 0.5, None, "Darcy"),
              ("row1-dx6-Darcy", "row1", 12, 6, 3, "Darcy"), ("axi-dx2-Darcy", "axi", 12, 2, None, "Darcy")]
+if "lateralLevels" in want:
+    # mesh check for the lateral rows at 12 L/min
+    jobs += [(f"{row}-dx3-q12", row, 12, 3, 1.5) for row in ("row2", "row3")]
 if "q0check" in want:
     # is the 3D/axi gap at Q_air = 0 a resolution effect?
     jobs += [("row1-dx3-q0", "row1", 0, 3, 1.5, "Forchheimer", 0.3),
