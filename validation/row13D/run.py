@@ -18,9 +18,11 @@ those three.  Writes results.csv; post.py plots.
 
     validation/row13D/run.py [levels] [sweep] [lateral] [parallel] [axi] [q0] [q0check] [matrix] [lateralLevels]
 """
-import csv, os, re, shutil, subprocess, sys, time
+import os, sys
 from concurrent.futures import ThreadPoolExecutor
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "lib"))
+from tutorialRuns import run_tutorial, merge_csv
 top = os.path.abspath(os.path.join(here, "..", ".."))
 runs = os.path.join(here, "runs")
 tuts = {"row1": os.path.join(top, "tutorials", "cylinderBottomDisk", "3D"),
@@ -28,54 +30,16 @@ tuts = {"row1": os.path.join(top, "tutorials", "cylinderBottomDisk", "3D"),
         "row3": os.path.join(top, "tutorials", "cylinderLateralSlot"),
         "axi": os.path.join(top, "tutorials", "cylinderBottomDisk", "axi")}
 
-def sub(path, pat, rep):
-    s = open(path).read()
-    if not re.search(pat, s, flags=re.M):
-        raise RuntimeError(f"{pat} not in {path}")
-    open(path, "w").write(re.sub(pat, rep, s, count=1, flags=re.M))
-
 def run(name, row, qlpm, dx, refine, gas="Forchheimer", endTime=0.1, parallel=False):
-    c = os.path.join(runs, name)
-    shutil.rmtree(c, ignore_errors=True)
-    shutil.copytree(tuts[row], c)
-    subprocess.run(["./Allclean"], cwd=c, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     q = qlpm/6e4
-    sub(os.path.join(c, "constant/gasProperties"), r"^gasModel\s+\w+;", f"gasModel {gas};")
-    sub(os.path.join(c, "0.orig/pf"), r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};")
-    sub(os.path.join(c, "system/controlDict"), r"Qair\s+2e-4;", f"Qair {q};")
-    cmd = ["/usr/bin/time", "-f", "maxRSS %M", "./Allrun", "-dx", str(dx)] \
-        + (["-refine", str(refine)] if refine else []) \
+    edits = [("constant/gasProperties", r"^gasModel\s+\w+;", f"gasModel {gas};"),
+             ("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};"),
+             ("system/controlDict", r"Qair\s+2e-4;", f"Qair {q};")]
+    args = ["-dx", str(dx)] + (["-refine", str(refine)] if refine else []) \
         + ["-endTime", str(endTime)] + (["-parallel"] if parallel else [])
-    t0 = time.time()
-    r = subprocess.run(cmd, cwd=c, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    wall = time.time() - t0
-    res = dict(name=name, row=row, Qair_lpm=qlpm, dx=dx, refine=refine, gas=gas,
-               ranks=2 if parallel else 1, rc=r.returncode, wall=round(wall, 1))
-    sf = os.path.join(c, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
-    if os.path.exists(sf):
-        kv = dict(l.split()[:2] for l in open(sf) if l.strip() and not l.startswith("#"))
-        for k in ("found", "Q", "QHalvesDiff", "QModel", "Q0Model", "QModelDiff"):
-            res[k] = kv.get(k, "")
-    log = os.path.join(c, "log.granularDarcyFoam")
-    if os.path.exists(log):
-        txt = open(log).read()
-        res["steps"] = len(re.findall(r"^Time = ", txt, flags=re.M))
-        m = re.findall(r"ExecutionTime = ([0-9.]+) s", txt)
-        res["cpu"] = m[-1] if m else ""
-        m = re.findall(r"Re_p ([0-9.e+-]+), inertial/viscous drag ([0-9.e+-]+)", txt)
-        if m:
-            res["Rep"], res["inertialShare"] = m[-1]
-    cm = os.path.join(c, "log.siloMesh.checkMesh")
-    if not os.path.exists(cm):
-        cm = os.path.join(c, "log.siloMesh")
-    if os.path.exists(cm):
-        t = open(cm).read()
-        m = re.search(r"cells:\s+(\d+)", t); res["cells"] = m.group(1) if m else ""
-        m = re.search(r"non-orthogonality Max: ([0-9.]+)", t); res["nonOrthMax"] = m.group(1) if m else ""
-    m = re.findall(r"maxRSS (\d+)", r.stderr)
-    res["maxRSS_MB"] = round(int(m[-1])/1024, 1) if m else ""
-    print(res, flush=True)
-    return res
+    return run_tutorial(tuts[row], os.path.join(runs, name), edits, args,
+                        dict(name=name, row=row, Qair_lpm=qlpm, dx=dx, refine=refine, gas=gas,
+                             ranks=2 if parallel else 1))
 
 want = sys.argv[1:] or ["levels", "sweep", "lateral", "parallel"]
 jobs = []
@@ -118,14 +82,7 @@ if jobs:
 if "parallel" in want:
     results.append(run("par-serial", "row1", 12, 3, 1.5, endTime=0.05))
     results.append(run("par-2ranks", "row1", 12, 3, 1.5, endTime=0.05, parallel=True))
-out = os.path.join(here, "results.csv")
-old = [r for r in csv.DictReader(open(out))] if os.path.exists(out) else []
-names = {r["name"] for r in results}
-rows = [r for r in old if r["name"] not in names] + results
 keys = ["name", "row", "Qair_lpm", "dx", "refine", "gas", "ranks", "rc", "found", "Q", "QHalvesDiff",
         "QModel", "Q0Model", "QModelDiff", "Rep", "inertialShare", "cells", "nonOrthMax", "steps",
         "cpu", "wall", "maxRSS_MB"]
-with open(out, "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore"); w.writeheader()
-    for r in rows: w.writerow(r)
-print("wrote", out)
+merge_csv(os.path.join(here, "results.csv"), results, keys)

@@ -9,53 +9,25 @@ Two runs at a time on the 2 cores.  Writes results.csv; post.py plots.
 
     validation/row1Axi/run.py [sweep] [levels]
 """
-import csv, os, re, shutil, subprocess, sys, time
+import os, sys
 from concurrent.futures import ThreadPoolExecutor
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "lib"))
+from tutorialRuns import run_tutorial, merge_csv
 top = os.path.abspath(os.path.join(here, "..", ".."))
 tut = os.path.join(top, "tutorials", "cylinderBottomDisk", "axi")
 runs = os.path.join(here, "runs")
 
-def sub(path, pat, rep):
-    s = open(path).read()
-    if not re.search(pat, s, flags=re.M):
-        raise RuntimeError(f"{pat} not in {path}")
-    open(path, "w").write(re.sub(pat, rep, s, count=1, flags=re.M))
-
 def run(name, d, qlpm, dx, gas="Forchheimer", endTime=0.12):
-    c = os.path.join(runs, name)
-    shutil.rmtree(c, ignore_errors=True)
-    shutil.copytree(tut, c)
-    subprocess.run(["./Allclean"], cwd=c, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     q = qlpm/6e4
-    sub(os.path.join(c, "constant/granularProperties"), r"^d\s+[0-9.e-]+;", f"d {d};")
-    sub(os.path.join(c, "constant/gasProperties"), r"^gasModel\s+\w+;", f"gasModel {gas};")
-    sub(os.path.join(c, "0.orig/pf"), r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};")
-    sub(os.path.join(c, "system/controlDict"), r"d\s+538e-6;", f"d {d};")
-    sub(os.path.join(c, "system/controlDict"), r"Qair\s+2e-4;", f"Qair {q};")
-    t0 = time.time()
-    r = subprocess.run(["./Allrun", "-dx", str(dx), "-endTime", str(endTime)], cwd=c,
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    wall = time.time() - t0
-    res = dict(name=name, d=d, Qair_lpm=qlpm, dx=dx, gas=gas, rc=r.returncode, wall=round(wall, 1))
-    sf = os.path.join(c, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
-    if os.path.exists(sf):
-        kv = dict(l.split()[:2] for l in open(sf) if l.strip() and not l.startswith("#"))
-        for k in ("found", "Q", "QHalvesDiff", "QModel", "Q0Model", "QModelDiff"):
-            res[k] = kv.get(k, "")
-    log = os.path.join(c, "log.granularDarcyFoam")
-    if os.path.exists(log):
-        txt = open(log).read()
-        res["steps"] = len(re.findall(r"^Time = ", txt, flags=re.M))
-        m = re.findall(r"ExecutionTime = ([0-9.]+) s", txt)
-        res["cpu"] = m[-1] if m else ""
-        m = re.findall(r"Re_p ([0-9.e+-]+), inertial/viscous drag ([0-9.e+-]+)", txt)
-        if m:
-            res["Rep"], res["inertialShare"] = m[-1]
-        m = re.findall(r"cells\s+(\d+)", open(os.path.join(c, "log.siloMesh")).read())
-        res["cells"] = m[0] if m else ""
-    print(res, flush=True)
-    return res
+    edits = [("constant/granularProperties", r"^d\s+[0-9.e-]+;", f"d {d};"),
+             ("constant/gasProperties", r"^gasModel\s+\w+;", f"gasModel {gas};"),
+             ("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};"),
+             ("system/controlDict", r"d\s+538e-6;", f"d {d};"),
+             ("system/controlDict", r"Qair\s+2e-4;", f"Qair {q};")]
+    return run_tutorial(tut, os.path.join(runs, name), edits,
+                        ["-dx", str(dx), "-endTime", str(endTime)],
+                        dict(name=name, d=d, Qair_lpm=qlpm, dx=dx, gas=gas))
 
 jobs = []
 want = sys.argv[1:] or ["sweep", "levels"]
@@ -69,13 +41,6 @@ if "levels" in want:
 os.makedirs(runs, exist_ok=True)
 with ThreadPoolExecutor(max_workers=2) as ex:
     results = list(ex.map(lambda j: run(*j), jobs))
-out = os.path.join(here, "results.csv")
-old = [r for r in csv.DictReader(open(out))] if os.path.exists(out) else []
-names = {r["name"] for r in results}
-rows = [r for r in old if r["name"] not in names] + results
 keys = ["name", "d", "Qair_lpm", "dx", "gas", "rc", "found", "Q", "QHalvesDiff", "QModel", "Q0Model",
         "QModelDiff", "Rep", "inertialShare", "cells", "steps", "cpu", "wall"]
-with open(out, "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore"); w.writeheader()
-    for r in rows: w.writerow(r)
-print("wrote", out)
+merge_csv(os.path.join(here, "results.csv"), results, keys)

@@ -1,0 +1,69 @@
+"""Shared helpers of the validation scripts that run copies of the
+tutorials (row1Axi, row13D): edit a case file, run a tutorial's Allrun in a
+copy, read back what the solver, orificeMassFlow and checkMesh reported,
+and merge the rows into a results CSV."""
+import csv, os, re, shutil, subprocess, time
+
+
+def sub(path, pat, rep):
+    """Replace the first match of the regex pat (multi-line) in path; stop
+    if there is none, so that a tutorial edit never silently misses."""
+    s = open(path).read()
+    if not re.search(pat, s, flags=re.M):
+        raise RuntimeError(f"{pat} not in {path}")
+    open(path, "w").write(re.sub(pat, rep, s, count=1, flags=re.M))
+
+
+def run_tutorial(src, case, edits, allrun_args, info):
+    """Copy tutorial src to case, apply edits [(file, regex, replacement)],
+    run ./Allrun with allrun_args under /usr/bin/time, return info plus the
+    results: rc, wall, orificeMassFlow's steady Q and model Q, steps, solver
+    CPU, Re_p and inertial share at the orifice, cells, max
+    non-orthogonality and peak memory."""
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(src, case)
+    subprocess.run(["./Allclean"], cwd=case, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    for f, pat, rep in edits:
+        sub(os.path.join(case, f), pat, rep)
+    t0 = time.time()
+    r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "./Allrun"] + allrun_args,
+                       cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    res = dict(info, rc=r.returncode, wall=round(time.time() - t0, 1))
+    sf = os.path.join(case, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
+    if os.path.exists(sf):
+        kv = dict(l.split()[:2] for l in open(sf) if l.strip() and not l.startswith("#"))
+        for k in ("found", "Q", "QHalvesDiff", "QModel", "Q0Model", "QModelDiff"):
+            res[k] = kv.get(k, "")
+    log = os.path.join(case, "log.granularDarcyFoam")
+    if os.path.exists(log):
+        txt = open(log).read()
+        res["steps"] = len(re.findall(r"^Time = ", txt, flags=re.M))
+        m = re.findall(r"ExecutionTime = ([0-9.]+) s", txt)
+        res["cpu"] = m[-1] if m else ""
+        m = re.findall(r"Re_p ([0-9.e+-]+), inertial/viscous drag ([0-9.e+-]+)", txt)
+        if m:
+            res["Rep"], res["inertialShare"] = m[-1]
+    cm = os.path.join(case, "log.siloMesh.checkMesh")
+    if os.path.exists(cm):
+        t = open(cm).read()
+        m = re.search(r"cells:\s+(\d+)", t); res["cells"] = m.group(1) if m else ""
+        m = re.search(r"non-orthogonality Max: ([0-9.]+)", t); res["nonOrthMax"] = m.group(1) if m else ""
+    m = re.findall(r"maxRSS (\d+)", r.stderr)
+    res["maxRSS_MB"] = round(int(m[-1])/1024, 1) if m else ""
+    print(res, flush=True)
+    return res
+
+
+def merge_csv(out, results, keys):
+    """Write results into the CSV out, replacing rows of the same name and
+    keeping the others."""
+    old = [r for r in csv.DictReader(open(out))] if os.path.exists(out) else []
+    names = {r["name"] for r in results}
+    rows = [r for r in old if r["name"] not in names] + results
+    with open(out, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    print("wrote", out)
