@@ -34,15 +34,46 @@
             "div(phirb,alpha)"
         );
 
-    MULES::explicitSolve
-    (
-        geometricOneField(),
-        alpha1,
-        phi,
-        alphaPhi,
-        oneField(),
-        zeroField()
-    );
+    if (dilatant)
+    {
+        // d(alpha)/dt + div(alpha U) = alpha div(u_p): the granular region
+        // grows with its own dilation (source = the mixture divergence)
+        MULES::explicitSolve
+        (
+            geometricOneField(),
+            alpha1,
+            phi,
+            alphaPhi,
+            zeroField(),
+            dilatationPtr()(),
+            oneField(),
+            zeroField()
+        );
+
+        // Solid fraction c = alpha phi: d(c)/dt + div(c U) = 0 with the
+        // limited region flux times the upwind packing; conservative to
+        // round-off, so the solid mass balance is exact
+        volScalarField& c = grainFractionPtr();
+        volScalarField& packing = packingPtr();
+        grainPhi = alphaPhi*upwind<scalar>(mesh, phi).interpolate(packing);
+        c.primitiveFieldRef() -=
+            runTime.deltaTValue()
+           *fvc::surfaceIntegrate(grainPhi)().primitiveField();
+        c.correctBoundaryConditions();
+        dilatancy->packing(c, alpha1, packing);
+    }
+    else
+    {
+        MULES::explicitSolve
+        (
+            geometricOneField(),
+            alpha1,
+            phi,
+            alphaPhi,
+            oneField(),
+            zeroField()
+        );
+    }
 
     alpha2 = scalar(1) - alpha1;
     alpha2.correctBoundaryConditions();

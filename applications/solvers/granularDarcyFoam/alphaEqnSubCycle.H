@@ -9,10 +9,22 @@
         dimensionedScalar(phi.dimensions(), Zero)
     );
 
+    // Solid volume flux of the sub-step (dilatancy only)
+    surfaceScalarField grainPhi
+    (
+        IOobject("grainPhi", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(phi.dimensions(), Zero)
+    );
+
     if (nAlphaSubCycles > 1)
     {
         const dimensionedScalar totalDeltaT = runTime.deltaT();
         alphaPhi0 = dimensionedScalar(phi.dimensions(), Zero);
+        if (dilatant)
+        {
+            grainPhi0Ptr() = dimensionedScalar(phi.dimensions(), Zero);
+        }
 
         for
         (
@@ -22,16 +34,42 @@
         {
             #include "alphaEqn.H"
             alphaPhi0 += (runTime.deltaT()/totalDeltaT)*alphaPhi;
+            if (dilatant)
+            {
+                grainPhi0Ptr() += (runTime.deltaT()/totalDeltaT)*grainPhi;
+            }
         }
     }
     else
     {
         #include "alphaEqn.H"
         alphaPhi0 = alphaPhi;
+        if (dilatant)
+        {
+            grainPhi0Ptr() = grainPhi;
+        }
     }
 
-    rhoPhi = alphaPhi0*(rhoG - rhoAir) + phi*rhoAir;
-    rho == alpha1*rhoG + alpha2*rhoAir;
+    if (dilatant)
+    {
+        rhoPhi = grainPhi0Ptr()*rheology->rhoP() + (phi - alphaPhi0)*rhoAir;
+        rho == grainFractionPtr()*rheology->rhoP() + alpha2*rhoAir;
+
+        const volScalarField& packing = packingPtr();
+        const scalar Vg = gSum(alpha1.primitiveField()*mesh.V().field());
+        Info<< "Packing: mean in the grains "
+            << gSum((alpha1*packing)().primitiveField()*mesh.V().field())
+              /max(Vg, VSMALL)
+            << "  min " << gMin(packing.primitiveField())
+            << "  solid mass " << rheology->rhoP().value()
+              *gSum(grainFractionPtr().primitiveField()*mesh.V().field())
+            << " kg (mesh)" << endl;
+    }
+    else
+    {
+        rhoPhi = alphaPhi0*(rhoG - rhoAir) + phi*rhoAir;
+        rho == alpha1*rhoG + alpha2*rhoAir;
+    }
 
     Info<< "Granular volume fraction: mean "
         << alpha1.weightedAverage(mesh.V()).value()

@@ -337,4 +337,6 @@ const dimensionedScalar deltaN
     "deltaN", 1e-8/cbrt(average(mesh.V()))
 );
 
+#include "createDilatancyFields.H"
+
 #include "createFvOptions.H"

@@ -73,6 +73,8 @@ Description
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "granularViscosityModel.H"
+#include "dilatancyModel.H"
+#include "upwind.H"
 #include "ForchheimerDrag.H"
 #include "siloFlowModel.H"
 #include "checkedEntries.H"
@@ -121,6 +123,7 @@ int main(int argc, char *argv[])
             if (pimple.firstIter())
             {
                 #include "alphaEqnSubCycle.H"
+                #include "dilatation.H"
                 #include "pfEqn.H"
             }
 

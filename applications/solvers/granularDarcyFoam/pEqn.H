@@ -55,6 +55,11 @@
         (
             fvm::laplacian(rAUf, p_rgh) == fvc::div(phiHbyA)
         );
+        if (dilatant)
+        {
+            // div(phi) = alpha div(u_p), the dilation of the grains
+            p_rghEqn += dilatationPtr()();
+        }
 
         p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
 
@@ -72,7 +77,23 @@
         }
     }
 
-    #include "continuityErrs.H"
+    if (dilatant)
+    {
+        // Continuity error against the imposed dilation
+        const volScalarField contErr(fvc::div(phi) - dilatationPtr());
+        const scalar sumLocalContErr = runTime.deltaTValue()
+           *mag(contErr)().weightedAverage(mesh.V()).value();
+        const scalar globalContErr = runTime.deltaTValue()
+           *contErr.weightedAverage(mesh.V()).value();
+        cumulativeContErr += globalContErr;
+        Info<< "time step continuity errors (against the dilation) : sum local = "
+            << sumLocalContErr << ", global = " << globalContErr
+            << ", cumulative = " << cumulativeContErr << endl;
+    }
+    else
+    {
+        #include "continuityErrs.H"
+    }
 
     p == p_rgh + rho*gh;
 

@@ -1,7 +1,9 @@
 // Pore (gas) pressure: div(K grad pf) = 0, K = 2/(a + sqrt(a^2 + 4 b |grad pf|))
 // with the bed's Ergun/Darcy coefficients a, b in the grains and a/zetaInf,
 // b/zetaInf in the air, blended harmonically by alpha (resistances in
-// series).  Darcy: one linear solve.  Forchheimer: Picard iterations on K
+// series).  With a dilatancy model a, b are those of the local packing
+// phi (kappa_v(phi), kappa_i(phi)) and the dilation of the grains is the
+// source: div(K grad pf) = div(u_p).  Darcy: one linear solve.  Forchheimer: Picard iterations on K
 // until K changes by less than ForchheimerTolerance.
 if (gasCoupled)
 {
@@ -18,7 +20,15 @@ if (gasCoupled)
         forAll(Kpf, celli)
         {
             const scalar G = mag(gradPf[celli]);
-            const scalar Kbed = ForchheimerDrag::mobility(aBed, bBed, G);
+            scalar aCell = aBed, bCell = bBed;
+            if (dilatant)
+            {
+                const scalar phiC = packingPtr()[celli];
+                aCell = drag->a(phiC);
+                bCell = forchheimer ? drag->b(phiC) : 0;
+            }
+            const scalar Kbed = ForchheimerDrag::mobility(aCell, bCell, G);
+            // the air keeps the bed's (phib) coefficients over zetaInf
             const scalar Kair =
                 ForchheimerDrag::mobility(aBed/zetaInf, bBed/zetaInf, G);
             const scalar a1 = min(max(alpha1[celli], scalar(0)), scalar(1));
@@ -40,6 +50,11 @@ if (gasCoupled)
         (
             fvm::laplacian(fvc::interpolate(Kpf, "interpolate(Kpf)"), pf)
         );
+        if (dilatant)
+        {
+            // div(K grad pf) = div(u_p): dilating grains draw gas in
+            pfEqn -= dilatationPtr()();
+        }
         residual = pfEqn.solve(mesh.solver(pf.name())).initialResidual();
         dK = maxDK;
 

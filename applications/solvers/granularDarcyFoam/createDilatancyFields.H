@@ -1,0 +1,97 @@
+// ---------------------------------------------------------------------------
+// Dilatancy of the granular phase (constant/granularProperties,
+// dilatancyModel; none by default).  With a dilatancy model the solver
+// transports the solid fraction c = alpha phi (grainFraction)
+// conservatively with the granular flux, derives the bounded packing phi
+// (packing) from it, and imposes the dilation rate alpha |gammaDot|
+// tan(psi) (dilatation) as the velocity divergence in the pressure
+// equation, as the source of the alpha equation and of the pore-pressure
+// equation.  The mixture density is then rhoP c + rhoF (1 - alpha).
+// With none nothing here is created and the solver is unchanged.
+// ---------------------------------------------------------------------------
+
+autoPtr<dilatancyModel> dilatancy
+(
+    dilatancyModel::New(granularProperties, phib.value())
+);
+dilatancy->writeData(Info);
+const bool dilatant(dilatancy->active());
+
+autoPtr<volScalarField> grainFractionPtr;
+autoPtr<volScalarField> packingPtr;
+autoPtr<volScalarField> dilatationPtr;
+autoPtr<surfaceScalarField> grainPhi0Ptr;
+
+if (dilatant)
+{
+    IOobject cHeader
+    (
+        "grainFraction", runTime.timeName(), mesh,
+        IOobject::MUST_READ, IOobject::AUTO_WRITE
+    );
+    if (cHeader.typeHeaderOk<volScalarField>(true))
+    {
+        grainFractionPtr.reset(new volScalarField(cHeader, mesh));
+    }
+    else
+    {
+        Info<< "    no grainFraction in " << runTime.timeName()
+            << ": c = alpha.grains phib" << nl;
+        cHeader.readOpt() = IOobject::NO_READ;
+        grainFractionPtr.reset
+        (
+            new volScalarField
+            (
+                cHeader,
+                alpha1*phib,
+                zeroGradientFvPatchScalarField::typeName
+            )
+        );
+    }
+
+    packingPtr.reset
+    (
+        new volScalarField
+        (
+            IOobject("packing", runTime.timeName(), mesh,
+                IOobject::NO_READ, IOobject::AUTO_WRITE),
+            mesh,
+            phib,
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+    dilatancy->packing(grainFractionPtr(), alpha1, packingPtr());
+
+    dilatationPtr.reset
+    (
+        new volScalarField
+        (
+            IOobject("dilatation", runTime.timeName(), mesh,
+                IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+            mesh,
+            dimensionedScalar(dimless/dimTime, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+
+    grainPhi0Ptr.reset
+    (
+        new surfaceScalarField
+        (
+            IOobject("grainPhi0", runTime.timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE),
+            alphaPhi0*fvc::interpolate(packingPtr())
+        )
+    );
+
+    rho == grainFractionPtr()*rheology->rhoP() + alpha2*rhoAir;
+    rho.oldTime() == rho;
+    rhoPhi = grainPhi0Ptr()*rheology->rhoP() + (phi - alphaPhi0)*rhoAir;
+
+    Info<< "    solid mass " << gSum(grainFractionPtr().primitiveField()
+        *mesh.V().field())*rheology->rhoP().value() << " kg (mesh), mean"
+        << " packing in the grains "
+        << gSum((packingPtr()*alpha1)().primitiveField()*mesh.V().field())
+          /max(gSum(alpha1.primitiveField()*mesh.V().field()), VSMALL)
+        << nl;
+}

@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "PailhaPouliquen.H"
+#include "checkedEntries.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace dilatancyModels
+{
+    defineTypeNameAndDebug(PailhaPouliquen, 0);
+    addToRunTimeSelectionTable(dilatancyModel, PailhaPouliquen, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::dilatancyModels::PailhaPouliquen::PailhaPouliquen
+(
+    const dictionary& dict,
+    const scalar phib
+)
+:
+    dilatancyModel(typeName, dict, phib),
+    K_
+    (
+        checkedEntries::getOrDefault(coeffs_, "K", dimless, 4,
+            {0, 100, true, false}).value()
+    ),
+    b_
+    (
+        checkedEntries::getOrDefault(coeffs_, "b", dimless, 0.31,
+            {0, 100, false, false}).value()
+    ),
+    phiMin_
+    (
+        checkedEntries::getOrDefault(coeffs_, "phiMin", dimless,
+            min(0.3, phib), {0, phib, true, false}).value()
+    ),
+    phiMax_
+    (
+        checkedEntries::getOrDefault(coeffs_, "phiMax", dimless,
+            max(0.64, phib), {phib, 1, false, true}).value()
+    ),
+    tanPsiMax_
+    (
+        checkedEntries::getOrDefault(coeffs_, "tanPsiMax", dimless, 0.4,
+            {0, 1, true, false}).value()
+    )
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::dilatancyModels::PailhaPouliquen::phiEq
+(
+    const scalar I
+) const
+{
+    // I may be GREAT where p = 0: phib/(1 + b I) -> 0, floored
+    return max(phib_/(1 + b_*max(I, scalar(0))), phiMin_);
+}
+
+
+Foam::scalar Foam::dilatancyModels::PailhaPouliquen::tanPsi
+(
+    const scalar phi,
+    const scalar I
+) const
+{
+    return max(-tanPsiMax_, min(K_*(phi - phiEq(I)), tanPsiMax_));
+}
+
+
+Foam::scalar Foam::dilatancyModels::PailhaPouliquen::dTanPsiDphi
+(
+    const scalar phi,
+    const scalar I
+) const
+{
+    // of the unclipped law: the implicit limit stays on where tan(psi) is
+    // clipped, so that a large |gammaDot| deltaT cannot overshoot phi_eq
+    return K_;
+}
+
+
+void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
+{
+    os  << "    dilatancy PailhaPouliquen: tan(psi) = K (phi - phi_eq(I)),"
+        << " phi_eq = max(phib/(1 + b I), phiMin)" << nl
+        << "    K " << K_ << ", b " << b_ << ", phiMin " << phiMin_
+        << ", phiMax " << phiMax_ << ", tanPsiMax " << tanPsiMax_
+        << ", phib " << phib_ << nl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::dilatancyModels::PailhaPouliquen
+
+Group
+    grpGranularDilatancyModels
+
+Description
+    Rate law of dilatancy of Roux and Radjai (1998) in the form of Pailha
+    and Pouliquen (2009, J. Fluid Mech. 633, 115-135): the dilatancy angle
+    is proportional to the distance of the packing from its equilibrium
+    value at the local inertial number,
+
+    \f[
+        \div u_p = |\dot\gamma| \tan\psi, \qquad
+        \tan\psi = \max(-\tan\psi_{max}, \min(K (\phi - \phi_{eq}(I)),
+                   \tan\psi_{max})),
+    \f]
+    \f[
+        \phi_{eq}(I) = \max\left(\frac{\phi_b}{1 + b I}, \phi_{min}\right),
+    \f]
+
+    with the saturating equilibrium law of SedFoam (Chauchat et al. 2017,
+    Montella et al. 2021, J. Fluid Mech. 925, A13), whose static limit is
+    the bulk packing phib of the silo.  The clip of tan(psi) is SedFoam's.
+    The algebraic law phi = phi_eq(I) with mu(I) is ill-posed (Schaeffer
+    et al. 2019); the rate form is not (Heyman et al. 2017; Barker et al.
+    2017).  At the orifice and at the free surface p -> 0 and I ->
+    infinity, so phi_eq is floored at phiMin.
+
+Usage
+    In constant/granularProperties:
+    \verbatim
+    dilatancyModel  PailhaPouliquen;
+    PailhaPouliquenCoeffs
+    {
+        K           4;      // dilatancy constant
+        b           0.31;   // phi_eq = phib/(1 + b I)
+        phiMin      0.3;    // floor of phi and phi_eq
+        phiMax      0.64;   // ceiling of phi (random close packing)
+        tanPsiMax   0.4;    // clip of tan(psi)
+        dilatationRelaxationTime 1e-3;  // lag of the imposed dilation [s]
+    }
+    \endverbatim
+
+    \table
+        Property  | Description                               | Required | Default
+        K         | dilatancy constant, tan(psi) = K (phi - phi_eq) | no | 4
+        b         | slope of phi_eq = phib/(1 + b I)          | no       | 0.31
+        phiMin    | floor of phi and phi_eq, in (0, phib]     | no       | 0.3
+        phiMax    | ceiling of phi, in [phib, 1)              | no       | max(0.64, phib)
+        tanPsiMax | clip of the dilatancy angle, (0, 1]       | no       | 0.4
+        dilatationRelaxationTime | lag of the imposed dilation [s] (numerical; well below the shear time 1/gammaDot) | no | 1e-3
+    \endtable
+
+    Sources: K of order 1-5 (Pailha and Pouliquen 2009 fitted K = 4.09 to
+    the dilatancy of glass beads under water); b = 0.31 and the clip 0.4 are
+    SedFoam's defaults.  K is the one coefficient calibrated in this
+    project (row 1 of Table I of Zhou et al. 2019, top open, d 538 um): see
+    validation/dilatancy/README.md.
+
+SourceFiles
+    PailhaPouliquen.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dilatancyModels_PailhaPouliquen_H
+#define dilatancyModels_PailhaPouliquen_H
+
+#include "dilatancyModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace dilatancyModels
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class PailhaPouliquen Declaration
+\*---------------------------------------------------------------------------*/
+
+class PailhaPouliquen
+:
+    public dilatancyModel
+{
+    // Private Data
+
+        //- Dilatancy constant
+        scalar K_;
+
+        //- Slope of the equilibrium law
+        scalar b_;
+
+        //- Floor of the packing
+        scalar phiMin_;
+
+        //- Ceiling of the packing
+        scalar phiMax_;
+
+        //- Clip of tan(psi)
+        scalar tanPsiMax_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("PailhaPouliquen");
+
+
+    // Constructors
+
+        //- Construct from the granular properties and the bulk packing
+        PailhaPouliquen(const dictionary& dict, const scalar phib);
+
+
+    //- Destructor
+    virtual ~PailhaPouliquen() = default;
+
+
+    // Member Functions
+
+        virtual bool active() const { return true; }
+        virtual scalar phiMin() const { return phiMin_; }
+        virtual scalar phiMax() const { return phiMax_; }
+        scalar K() const { return K_; }
+        scalar b() const { return b_; }
+        scalar tanPsiMax() const { return tanPsiMax_; }
+
+        virtual scalar phiEq(const scalar I) const;
+        virtual scalar tanPsi(const scalar phi, const scalar I) const;
+        virtual scalar dTanPsiDphi(const scalar phi, const scalar I) const;
+        virtual void writeData(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace dilatancyModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,164 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dilatancyModel.H"
+#include "checkedEntries.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dilatancyModel, 0);
+    defineRunTimeSelectionTable(dilatancyModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::dilatancyModel::dilatancyModel
+(
+    const word& type,
+    const dictionary& dict,
+    const scalar phib
+)
+:
+    coeffs_(dict.optionalSubDict(type + "Coeffs")),
+    phib_(phib),
+    relaxationTime_(0)
+{
+    // optionalSubDict returns the top level without the sub-dictionary;
+    // the coefficients then come from their defaults
+    if (!dict.found(type + "Coeffs"))
+    {
+        coeffs_ = dictionary(dict, dictionary());
+        coeffs_.name() = dict.name() + '/' + type + "Coeffs";
+    }
+    relaxationTime_ = checkedEntries::getOrDefault(coeffs_,
+        "dilatationRelaxationTime", dimTime, 1e-3,
+        checkedEntries::nonNegative()).value();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::dilatancyModel::packing
+(
+    const scalar c,
+    const scalar alpha,
+    const scalar alphaMin
+) const
+{
+    if (alpha < alphaMin)
+    {
+        return phib_;
+    }
+    return min(max(c/alpha, phiMin()), phiMax());
+}
+
+
+void Foam::dilatancyModel::packing
+(
+    const volScalarField& c,
+    const volScalarField& alpha,
+    volScalarField& phi
+) const
+{
+    scalarField& pi = phi.primitiveFieldRef();
+    forAll(pi, celli)
+    {
+        pi[celli] = packing(c[celli], alpha[celli]);
+    }
+    phi.correctBoundaryConditions();
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::phiEq
+(
+    const volScalarField& I
+) const
+{
+    tmp<volScalarField> tphi
+    (
+        new volScalarField
+        (
+            IOobject("phiEq", I.time().timeName(), I.mesh()),
+            I.mesh(),
+            dimensionedScalar("phib", dimless, phib_)
+        )
+    );
+    scalarField& pi = tphi.ref().primitiveFieldRef();
+    forAll(pi, celli)
+    {
+        pi[celli] = phiEq(I[celli]);
+    }
+    return tphi;
+}
+
+
+Foam::scalar Foam::dilatancyModel::dilatationRate
+(
+    const scalar gammaDot,
+    const scalar phi,
+    const scalar I,
+    const scalar deltaT
+) const
+{
+    const scalar g = mag(gammaDot);
+    return g*tanPsi(phi, I)
+       /(1 + deltaT*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::dilatationRate
+(
+    const volScalarField& gammaDot,
+    const volScalarField& phi,
+    const volScalarField& I,
+    const volScalarField& alpha,
+    const scalar deltaT
+) const
+{
+    if (gammaDot.dimensions() != dimless/dimTime)
+    {
+        FatalErrorInFunction
+            << "Expected a strain rate [1/s], got " << gammaDot.dimensions()
+            << abort(FatalError);
+    }
+
+    tmp<volScalarField> trate
+    (
+        new volScalarField
+        (
+            IOobject("dilatation", gammaDot.time().timeName(), gammaDot.mesh()),
+            gammaDot.mesh(),
+            dimensionedScalar(dimless/dimTime, Zero)
+        )
+    );
+    scalarField& ri = trate.ref().primitiveFieldRef();
+    forAll(ri, celli)
+    {
+        const scalar a = min(max(alpha[celli], scalar(0)), scalar(1));
+        ri[celli] =
+            a*dilatationRate(gammaDot[celli], phi[celli], I[celli], deltaT);
+    }
+    return trate;
+}
+
+
+// ************************************************************************* //

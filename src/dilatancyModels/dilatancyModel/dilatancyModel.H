@@ -1,0 +1,254 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::dilatancyModel
+
+Group
+    grpGranularDilatancyModels
+
+Description
+    Abstract base class of the dilatancy (variable packing) models of the
+    granular phase.
+
+    The granular region (alpha = 1) carries a packing fraction phi, the
+    solid volume per volume of the region.  The solver transports the
+    solid fraction c = alpha phi conservatively,
+
+    \f[
+        \ddt{c} + \div(c u) = 0,
+    \f]
+
+    and takes from the model the velocity divergence of the granular
+    region (the dilation rate) of the Roux-Radjai / Pailha-Pouliquen rate
+    form,
+
+    \f[
+        \div u_p = |\dot\gamma| \tan\psi, \qquad
+        \tan\psi = \mathrm{clip}(K (\phi - \phi_{eq}(I)), \pm\tan\psi_{max}),
+    \f]
+
+    so that phi relaxes towards its equilibrium value phi_eq(I) at a rate
+    set by the shear: D phi/Dt = -phi |gammaDot| tan(psi).  Dense grains
+    (phi > phi_eq) dilate, loose ones compact.  The same divergence is the
+    source of the pore-pressure equation, div(K grad p_f) = div(u_p): a
+    dilating bed draws gas in, a compacting one expels it.
+
+    The model \c none keeps the incompressible continuum of Zhou et al.
+    (2019): phi = phib everywhere and no dilation.
+
+Usage
+    In constant/granularProperties:
+    \verbatim
+    dilatancyModel  PailhaPouliquen;    // or none (default)
+    PailhaPouliquenCoeffs
+    {
+        K           4;
+        b           0.31;
+        phiMin      0.3;
+    }
+    \endverbatim
+
+See also
+    Foam::dilatancyModels::none
+    Foam::dilatancyModels::PailhaPouliquen
+
+SourceFiles
+    dilatancyModel.C
+    dilatancyModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dilatancyModel_H
+#define dilatancyModel_H
+
+#include "dictionary.H"
+#include "dimensionedScalar.H"
+#include "volFields.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class dilatancyModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class dilatancyModel
+{
+protected:
+
+    // Protected Data
+
+        //- Coefficients sub-dictionary <type>Coeffs (empty for none)
+        dictionary coeffs_;
+
+        //- Bulk (static) packing fraction of the granular region
+        scalar phib_;
+
+        //- Time constant of the lag of the imposed dilation [s]
+        scalar relaxationTime_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("dilatancyModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            dilatancyModel,
+            dictionary,
+            (const dictionary& dict, const scalar phib),
+            (dict, phib)
+        );
+
+
+    // Constructors
+
+        //- Construct from the granular properties and the bulk packing
+        dilatancyModel
+        (
+            const word& type,
+            const dictionary& dict,
+            const scalar phib
+        );
+
+        //- No copy construct
+        dilatancyModel(const dilatancyModel&) = delete;
+
+        //- No copy assignment
+        void operator=(const dilatancyModel&) = delete;
+
+
+    // Selectors
+
+        //- Select from the keyword dilatancyModel of the granular
+        //  properties (default none)
+        static autoPtr<dilatancyModel> New
+        (
+            const dictionary& dict,
+            const scalar phib
+        );
+
+
+    //- Destructor
+    virtual ~dilatancyModel() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            //- Is the packing variable (false for none)?
+            virtual bool active() const = 0;
+
+            //- Bulk packing fraction
+            scalar phib() const { return phib_; }
+
+            //- Time constant of the lag with which the solver imposes the
+            //  dilation rate (dilatationRelaxationTime, default 1e-3 s)
+            scalar relaxationTime() const { return relaxationTime_; }
+
+            //- Floor of the packing fraction
+            virtual scalar phiMin() const = 0;
+
+            //- Ceiling of the packing fraction
+            virtual scalar phiMax() const = 0;
+
+
+        // Pointwise law
+
+            //- Equilibrium packing fraction at the inertial number I
+            virtual scalar phiEq(const scalar I) const = 0;
+
+            //- Dilatancy angle tan(psi) at packing phi and inertial number I
+            virtual scalar tanPsi(const scalar phi, const scalar I) const = 0;
+
+            //- Its derivative with respect to phi at fixed I
+            virtual scalar dTanPsiDphi(const scalar phi, const scalar I)
+            const = 0;
+
+            //- Dilation rate div(u_p) [1/s] over a time step deltaT,
+            //  linearly implicit in phi so that one step cannot carry phi
+            //  past phi_eq: with D phi/Dt = -phi |gammaDot| tan(psi),
+            //  |gammaDot| tan(psi)/(1 + deltaT |gammaDot| phi dtanpsi/dphi)
+            scalar dilatationRate
+            (
+                const scalar gammaDot,
+                const scalar phi,
+                const scalar I,
+                const scalar deltaT
+            ) const;
+
+            //- Packing phi = c/alpha of a cell, bounded to [phiMin, phiMax];
+            //  phib where alpha is below alphaMin (no grains)
+            scalar packing
+            (
+                const scalar c,
+                const scalar alpha,
+                const scalar alphaMin = 1e-3
+            ) const;
+
+
+        // Fields
+
+            //- Bounded packing field phi from the solid fraction c and the
+            //  granular region fraction alpha
+            void packing
+            (
+                const volScalarField& c,
+                const volScalarField& alpha,
+                volScalarField& phi
+            ) const;
+
+            //- Equilibrium packing field phi_eq(I)
+            tmp<volScalarField> phiEq(const volScalarField& I) const;
+
+            //- Dilation rate of the granular share of a cell over a time
+            //  step, alpha div(u_p) [1/s]: the mixture divergence
+            tmp<volScalarField> dilatationRate
+            (
+                const volScalarField& gammaDot,
+                const volScalarField& phi,
+                const volScalarField& I,
+                const volScalarField& alpha,
+                const scalar deltaT
+            ) const;
+
+
+        //- Print the model and its coefficients
+        virtual void writeData(Ostream& os) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
