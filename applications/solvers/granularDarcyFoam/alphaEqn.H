@@ -51,15 +51,26 @@
         );
 
         // Solid fraction c = alpha phi: d(c)/dt + div(c U) = 0 with the
-        // limited region flux times the upwind packing; conservative to
-        // round-off, so the solid mass balance is exact
+        // limited region flux times the upwind packing, itself limited by
+        // MULES to keep c in [0, phiMax] (the region grows by its source,
+        // the solids do not); conservative, so the solid mass balance is
+        // exact to round-off
         volScalarField& c = grainFractionPtr();
         volScalarField& packing = packingPtr();
         grainPhi = alphaPhi*upwind<scalar>(mesh, phi).interpolate(packing);
-        c.primitiveFieldRef() -=
-            runTime.deltaTValue()
-           *fvc::surfaceIntegrate(grainPhi)().primitiveField();
-        c.correctBoundaryConditions();
+        const scalarField cMax(mesh.nCells(), dilatancy->phiMax());
+        const scalarField cMin(mesh.nCells(), Zero);
+        MULES::explicitSolve
+        (
+            geometricOneField(),
+            c,
+            phi,
+            grainPhi,
+            zeroField(),
+            zeroField(),
+            cMax,
+            cMin
+        );
         dilatancy->packing(c, alpha1, packing);
     }
     else

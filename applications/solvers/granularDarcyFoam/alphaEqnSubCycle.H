@@ -52,8 +52,8 @@
 
     if (dilatant)
     {
-        rhoPhi = grainPhi0Ptr()*rheology->rhoP() + (phi - alphaPhi0)*rhoAir;
-        rho == grainFractionPtr()*rheology->rhoP() + alpha2*rhoAir;
+        rhoPhi = grainPhi0Ptr()*(rheology->rhoP() - rhoAir) + phi*rhoAir;
+        rho == grainFractionPtr()*(rheology->rhoP() - rhoAir) + rhoAir;
 
         const volScalarField& packing = packingPtr();
         const scalar Vg = gSum(alpha1.primitiveField()*mesh.V().field());

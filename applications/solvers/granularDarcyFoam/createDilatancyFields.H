@@ -6,7 +6,8 @@
 // (packing) from it, and imposes the dilation rate alpha |gammaDot|
 // tan(psi) (dilatation) as the velocity divergence in the pressure
 // equation, as the source of the alpha equation and of the pore-pressure
-// equation.  The mixture density is then rhoP c + rhoF (1 - alpha).
+// equation.  The mixture density is then rhoP c + rhoF (1 - c): the gas
+// fills the pores too, so it never vanishes in a dilated cell.
 // With none nothing here is created and the solver is unchanged.
 // ---------------------------------------------------------------------------
 
@@ -21,6 +22,28 @@ autoPtr<volScalarField> grainFractionPtr;
 autoPtr<volScalarField> packingPtr;
 autoPtr<volScalarField> dilatationPtr;
 autoPtr<surfaceScalarField> grainPhi0Ptr;
+
+if (dilatant && nAlphaSubCycles != 1)
+{
+    FatalIOErrorInFunction(alphaControls)
+        << "nAlphaSubCycles " << nAlphaSubCycles << " in "
+        << alphaControls.name() << " (system/fvSolution): with"
+        << " dilatancyModel " << dilatancy->type() << " in "
+        << granularProperties.name() << " the solid fraction is transported"
+        << " with the alpha step; valid: nAlphaSubCycles 1"
+        << exit(FatalIOError);
+}
+
+if (dilatant && !mesh.solutionDict().subDict("solvers").found("grainFraction"))
+{
+    FatalIOErrorInFunction(mesh.solutionDict())
+        << "No solver controls for grainFraction in "
+        << mesh.solutionDict().name() << ": with dilatancyModel "
+        << dilatancy->type() << " the solid fraction is transported with"
+        << " MULES like alpha.grains; add e.g."
+        << " \"(alpha.grains|grainFraction)\" { nAlphaSubCycles 1; cAlpha 1; }"
+        << " in solvers" << exit(FatalIOError);
+}
 
 if (dilatant)
 {
@@ -84,9 +107,9 @@ if (dilatant)
         )
     );
 
-    rho == grainFractionPtr()*rheology->rhoP() + alpha2*rhoAir;
+    rho == grainFractionPtr()*(rheology->rhoP() - rhoAir) + rhoAir;
     rho.oldTime() == rho;
-    rhoPhi = grainPhi0Ptr()*rheology->rhoP() + (phi - alphaPhi0)*rhoAir;
+    rhoPhi = grainPhi0Ptr()*(rheology->rhoP() - rhoAir) + phi*rhoAir;
 
     Info<< "    solid mass " << gSum(grainFractionPtr().primitiveField()
         *mesh.V().field())*rheology->rhoP().value() << " kg (mesh), mean"

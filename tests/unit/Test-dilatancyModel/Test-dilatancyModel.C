@@ -1,0 +1,144 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Description
+    Unit tests of libdilatancyModels: the PailhaPouliquen equilibrium
+    packing, dilatancy angle and its clip against hand-computed values,
+    the linearly implicit dilation rate, relaxation of phi towards phi_eq
+    without overshoot at any |gammaDot| deltaT, the bounded packing c/alpha,
+    the none model, and bad input.
+
+\*---------------------------------------------------------------------------*/
+
+#include "unitTest.H"
+#include "dilatancyModel.H"
+#include "PailhaPouliquen.H"
+#include "IStringStream.H"
+
+using namespace Foam;
+using namespace unitTest;
+
+dictionary granularDict(const string& body)
+{
+    IStringStream is(body);
+    return dictionary(is);
+}
+
+
+int main()
+{
+    setUp();
+    const scalar phib = 0.6;
+
+    // --- PailhaPouliquen against hand values --------------------------------
+    {
+        autoPtr<dilatancyModel> m
+        (
+            dilatancyModel::New
+            (
+                granularDict("dilatancyModel PailhaPouliquen;"
+                    " PailhaPouliquenCoeffs { K 4; b 0.31; phiMin 0.3; }"),
+                phib
+            )
+        );
+        check("PailhaPouliquen: active()", m->active(), "false");
+        close("phi_eq(0) = phib", m->phiEq(0), 0.6, 1e-15);
+        close("phi_eq(1) = phib/(1 + b)", m->phiEq(1), 0.6/1.31, 1e-15);
+        close("phi_eq(10) floored at phiMin", m->phiEq(10), 0.3, 1e-15);
+        close("phi_eq(GREAT) (p = 0) floored", m->phiEq(GREAT), 0.3, 1e-15);
+        close("tan(psi)(0.5, I 1) = K (phi - phi_eq)", m->tanPsi(0.5, 1),
+            4*(0.5 - 0.6/1.31), 1e-14);
+        close("tan(psi) clipped at +tanPsiMax", m->tanPsi(0.6, 1), 0.4, 1e-15);
+        close("tan(psi) clipped at -tanPsiMax", m->tanPsi(0.4, 0), -0.4,
+            1e-15);
+        close("dilatation rate, linearly implicit: 10*tanpsi/(1 + 0.01*10*0.5*4)",
+            m->dilatationRate(10, 0.5, 1, 0.01),
+            10*4*(0.5 - 0.6/1.31)/1.2, 1e-14);
+        close("dilatation rate: deltaT -> 0 gives |gammaDot| tan(psi)",
+            m->dilatationRate(-10, 0.5, 1, 0), 10*4*(0.5 - 0.6/1.31), 1e-14);
+        close("packing c/alpha", m->packing(0.3, 0.5), 0.6, 1e-15);
+        close("packing floored at phiMin", m->packing(0.05, 0.5), 0.3, 1e-15);
+        close("packing capped at phiMax (default 0.64)",
+            m->packing(0.7, 1.0), 0.64, 1e-15);
+        close("packing = phib where alpha < 1e-3", m->packing(0, 1e-4), 0.6,
+            1e-15);
+        close("default relaxation time 1e-3 s", m->relaxationTime(), 1e-3,
+            1e-15);
+
+        // Relaxation D phi/Dt = -phi S towards phi_eq(I = 1), explicit in
+        // phi with the implicit rate: monotone, no overshoot, for strain
+        // increments |gammaDot| deltaT from 0.01 to 100
+        for (const scalar gdt : {0.01, 1.0, 100.0})
+        {
+            scalar phi = 0.6;
+            bool monotone = true;
+            for (int n = 0; n < 20000; ++n)
+            {
+                const scalar S = m->dilatationRate(gdt, phi, 1, 1);
+                const scalar phiNew = phi*(1 - S);
+                if (phiNew > phi || phiNew < 0.6/1.31 - 1e-12)
+                {
+                    monotone = false;
+                }
+                phi = phiNew;
+            }
+            check("relaxation monotone to phi_eq, gammaDot deltaT "
+                + std::to_string(gdt), monotone, "overshoot");
+            close("relaxation reaches phi_eq, gammaDot deltaT "
+                + std::to_string(gdt), phi, 0.6/1.31, 1e-6);
+        }
+    }
+
+    // --- none: today's incompressible continuum -----------------------------
+    {
+        autoPtr<dilatancyModel> m
+        (
+            dilatancyModel::New(granularDict("phib 0.6;"), phib)
+        );
+        check("default model is none", m->type() == "none", m->type());
+        check("none: not active", !m->active(), "active");
+        close("none: phi_eq = phib", m->phiEq(5), 0.6, 1e-15);
+        close("none: no dilation", m->dilatationRate(100, 0.6, 5, 1e-3), 0,
+            1e-15);
+    }
+
+    // --- Bad input -----------------------------------------------------------
+    expectFatal("unknown model lists the valid ones",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel Roux;"), phib); },
+        {"Roux", "dilatancyModel", "PailhaPouliquen", "none"});
+    expectFatal("K <= 0 names 'K' and its range",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { K -1; }"), phib); },
+        {"'K'", "(0, 100]"});
+    expectFatal("phiMin above phib names 'phiMin'",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { phiMin 0.7; }"), phib); },
+        {"'phiMin'", "(0, 0.6]"});
+    expectFatal("tanPsiMax above 1 names 'tanPsiMax'",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { tanPsiMax 2; }"), phib); },
+        {"'tanPsiMax'"});
+    expectFatal("negative relaxation time names it",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { dilatationRelaxationTime -1; }"), phib); },
+        {"'dilatationRelaxationTime'"});
+
+    return summary();
+}
+
+
+// ************************************************************************* //

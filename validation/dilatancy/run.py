@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Dilatancy (issue: predict the experiments): copies of the Table I
+tutorials with dilatancyModel PailhaPouliquen, against the paper's fitted
+analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
+
+    validation/dilatancy/run.py GROUP ...      (groups below; default all)
+
+  calib  : row 1 axi, d 538 um, top open, no air: K = 1, 2, 4, 8
+           (the one calibration: K)
+  row1   : row 1 axi, d 538 um: open top; closed top without air; Q_air
+           6, 12, 24 L/min; d 190 and 1129 um at 12 L/min
+  none   : the same row 1 points without dilatancy (today's continuum)
+  rows   : rows 2-5 at 12 L/min (boxes also at their tutorial 2 L/min),
+           default tutorial meshes, and row 1 in 3D
+  sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
+
+Two runs at a time on the 2 cores.  Writes results.csv; post.py tabulates
+and plots.  Every run's case stays in runs/NAME (git-ignored).
+"""
+import os, sys
+from concurrent.futures import ThreadPoolExecutor
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "lib"))
+from tutorialRuns import run_tutorial, merge_csv
+top = os.path.abspath(os.path.join(here, "..", ".."))
+tuts = os.path.join(top, "tutorials")
+runs = os.path.join(here, "runs")
+
+K_CAL = float(os.environ.get("K_CAL", "4"))   # the calibrated K (calib group)
+
+TUT = {
+    "row1": ("cylinderBottomDisk/axi", 538e-6, 2e-4, []),
+    "row1-3D": ("cylinderBottomDisk/3D", 538e-6, 2e-4, []),
+    "row2": ("cylinderLateralDisk", 538e-6, 2e-4, []),
+    "row3": ("cylinderLateralSlot", 538e-6, 2e-4, []),
+    "row4": ("boxBottomSlot/3D", 538e-6, 3.333e-5, []),
+    "row5": ("boxLateralSlot/3D", 538e-6, 3.333e-5, []),
+}
+
+
+def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
+        endTime=0.12, args=()):
+    """One run: tutorial of row, Q_air [L/min], grain size d, top 'inject'
+    (airInjectionPressure at Q_air, 0 = closed) or 'open' (p_f = 0),
+    dilatancy on/off with PailhaPouliquenCoeffs entries coeffs."""
+    src, d0, q0, extra = TUT[row]
+    d = d or d0
+    q = qlpm/6e4
+    c = dict(K=K_CAL)
+    c.update(coeffs or {})
+    edits = [("constant/granularProperties", r"^d\s+[0-9.e-]+;", f"d {d};"),
+             ("system/controlDict", r"d\s+538e-6;", f"d {d};"),
+             ("system/controlDict", r"Qair\s+[0-9.e-]+;",
+              f"Qair {q if top_bc == 'inject' else 0};")]
+    if top_bc == "inject":
+        edits.append(("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;",
+                      f"Qair constant {q};"))
+    else:
+        edits.append(("0.orig/pf", r"top\s*\{[^}]*\}",
+                      "top { type fixedValue; value uniform 0; }"))
+    if dil:
+        cs = " ".join(f"{k} {v};" for k, v in c.items())
+        edits += [("constant/granularProperties", r"\Z",
+                   f"\ndilatancyModel PailhaPouliquen;\n"
+                   f"PailhaPouliquenCoeffs {{ {cs} }}\n"),
+                  ("system/fvSolution", r"^\s*alpha\.grains\s*\{",
+                   '    "(alpha.grains|grainFraction)" {'),
+                  ("system/controlDict", r"(type\s+orificeMassFlow;)",
+                   r"\1\n        alpha grainFraction; alphaPhi grainPhi0;"
+                   r" rho 2500;")]
+    info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc,
+                dilatancy="PailhaPouliquen" if dil else "none",
+                coeffs=" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
+    return run_tutorial(os.path.join(tuts, src), os.path.join(runs, name),
+                        edits, ["-endTime", str(endTime)] + list(args), info)
+
+
+jobs = []
+want = sys.argv[1:] or ["calib", "row1", "none", "rows", "sens"]
+if "calib" in want:
+    for K in (1, 2, 4, 8):
+        jobs.append(dict(name=f"calib-K{K}", row="row1", qlpm=0, top_bc="open",
+                         coeffs=dict(K=K)))
+if "row1" in want or "none" in want:
+    pts = [("open", 0, None, "open"), ("closed", 0, None, "inject"),
+           ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
+           ("q24", 24, None, "inject"), ("d190-q12", 12, 190e-6, "inject"),
+           ("d1129-q12", 12, 1129e-6, "inject")]
+    for tag, q, d, tb in pts:
+        if "row1" in want:
+            jobs.append(dict(name=f"row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb))
+        if "none" in want:
+            jobs.append(dict(name=f"none-row1-{tag}", row="row1", qlpm=q, d=d,
+                             top_bc=tb, dil=False))
+if "rows" in want:
+    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
+        jobs.append(dict(name=f"{r}-q12", row=r, qlpm=12))
+    for r in ("row4", "row5"):
+        jobs.append(dict(name=f"{r}-q2", row=r, qlpm=2))
+if "sens" in want:
+    for k, v in (("phiMin", 0.25), ("phiMin", 0.35), ("b", 0.2), ("b", 0.5),
+                 ("dilatationRelaxationTime", 5e-4),
+                 ("dilatationRelaxationTime", 2e-3)):
+        jobs.append(dict(name=f"sens-{k}{v}", row="row1", qlpm=12,
+                         coeffs={k: v}))
+os.makedirs(runs, exist_ok=True)
+with ThreadPoolExecutor(max_workers=int(os.environ.get("JOBS", "2"))) as ex:
+    results = list(ex.map(lambda j: run(**j), jobs))
+keys = ["name", "row", "d", "Qair_lpm", "top", "dilatancy", "coeffs", "rc",
+        "found", "Q", "QHalvesDiff", "QModel", "Q0Model", "QModelDiff",
+        "cells", "steps", "cpu", "wall"]
+merge_csv(os.path.join(here, "results.csv"), results, keys)
