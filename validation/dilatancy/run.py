@@ -5,7 +5,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
 
     validation/dilatancy/run.py GROUP ...      (groups below; default all)
 
-  calib  : row 1 axi, d 538 um, top open, no air: K = 1, 2, 4, 8
+  calib  : row 1 axi, d 538 um, top open, no air: K = 4, 8, 16
            (the one calibration: K)
   row1   : row 1 axi, d 538 um: open top; closed top without air; Q_air
            6, 12, 24 L/min; d 190 and 1129 um at 12 L/min
@@ -17,7 +17,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
 Two runs at a time on the 2 cores.  Writes results.csv; post.py tabulates
 and plots.  Every run's case stays in runs/NAME (git-ignored).
 """
-import os, sys
+import os, re, sys
 from concurrent.futures import ThreadPoolExecutor
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "lib"))
@@ -39,7 +39,7 @@ TUT = {
 
 
 def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
-        endTime=0.12, args=()):
+        endTime=0.08, args=()):
     """One run: tutorial of row, Q_air [L/min], grain size d, top 'inject'
     (airInjectionPressure at Q_air, 0 = closed) or 'open' (p_f = 0),
     dilatancy on/off with PailhaPouliquenCoeffs entries coeffs."""
@@ -68,6 +68,15 @@ def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
                   ("system/controlDict", r"(type\s+orificeMassFlow;)",
                    r"\1\n        alpha grainFraction; alphaPhi grainPhi0;"
                    r" rho 2500;")]
+        # the orifice flux of the granular region [m3/s]: phi_o = Q/(rhoP Q_region)
+        m = re.search(r"^\s*scale\s+([0-9.e+-]+);",
+                      open(os.path.join(tuts, src, "system/controlDict")).read(), re.M)
+        edits.append(("system/controlDict", r"^functions\s*\{",
+                      "functions\n{\n    regionFlow\n    {\n"
+                      "        type orificeMassFlow; libs (\"libgranularFunctionObjects.so\");\n"
+                      "        patches (orifice); alpha alpha.grains; alphaPhi alphaPhi0.grains;\n"
+                      f"        rho 1; scale {m.group(1) if m else 1}; log false;\n"
+                      "        writeControl timeStep; writeInterval 1;\n    }"))
     info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc,
                 dilatancy="PailhaPouliquen" if dil else "none",
                 coeffs=" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
@@ -75,12 +84,14 @@ def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
                         edits, ["-endTime", str(endTime)] + list(args), info)
 
 
+if not os.environ.get("WM_PROJECT_DIR"):
+    sys.exit("run.py: source the project's etc/bashrc first")
 jobs = []
 want = sys.argv[1:] or ["calib", "row1", "none", "rows", "sens"]
 if "calib" in want:
-    for K in (1, 2, 4, 8):
+    for K in (4, 8, 16):
         jobs.append(dict(name=f"calib-K{K}", row="row1", qlpm=0, top_bc="open",
-                         coeffs=dict(K=K)))
+                         coeffs=dict(K=K), endTime=0.16))
 if "row1" in want or "none" in want:
     pts = [("open", 0, None, "open"), ("closed", 0, None, "inject"),
            ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
@@ -103,6 +114,9 @@ if "sens" in want:
                  ("dilatationRelaxationTime", 2e-3)):
         jobs.append(dict(name=f"sens-{k}{v}", row="row1", qlpm=12,
                          coeffs={k: v}))
+only = os.environ.get("ONLY")       # comma-separated run names
+if only:
+    jobs = [j for j in jobs if j["name"] in only.split(",")]
 os.makedirs(runs, exist_ok=True)
 with ThreadPoolExecutor(max_workers=int(os.environ.get("JOBS", "2"))) as ex:
     results = list(ex.map(lambda j: run(**j), jobs))

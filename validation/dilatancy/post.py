@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""Tables and plots of validation/dilatancy (run.py first):
+README tables (tables.md), Q_vs_Qair.png (row 1, Fig. 2c/7a), pf_axis.png
+(Fig. 3b).  Needs the runs/ folders for the pore pressure and phi_o.
+
+    validation/dilatancy/post.py
+"""
+import csv, glob, os, subprocess
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+here = os.path.dirname(os.path.abspath(__file__))
+runs = os.path.join(here, "runs")
+rows = list(csv.DictReader(open(os.path.join(here, "results.csv"))))
+none_csv = os.path.join(here, "..", "row1Axi", "results.csv")
+none_rows = {r["name"]: r for r in csv.DictReader(open(none_csv))} if os.path.exists(none_csv) else {}
+
+RHO_P = 2500.0
+FAR_REF, NEAR_REF = 3856.0, 58010.0      # Fig. 3(b) of Zhou et al. (2019)
+
+
+def steady(case, fo):
+    """key -> value of postProcessing/<fo>/0/steadyFlow.dat"""
+    f = os.path.join(case, "postProcessing", fo, "0", "steadyFlow.dat")
+    if not os.path.exists(f):
+        return {}
+    return dict(l.split()[:2] for l in open(f) if l.strip() and not l.startswith("#"))
+
+
+def axis_slopes(case, surface_margin=0.01):
+    """Far and near dpf/dz on the axis at the latest sample: far = least
+    squares over 30 mm < z < free surface - 10 mm, near = slope through
+    pf(0) = 0 over z < D/4 = 2.5 mm (as validation/row13D)."""
+    ts = sorted(glob.glob(os.path.join(case, "postProcessing/axisProfile/*/axis_*.xy")),
+                key=lambda p: float(p.split(os.sep)[-2]))
+    if not ts:
+        return None
+    a = np.loadtxt(ts[-1])
+    z, alpha, pf = a[:, 0], a[:, 1], a[:, 3]
+    zs = z[alpha > 0.5].max()
+    far = (z > 0.03) & (z < zs - surface_margin)
+    kf = np.polyfit(z[far], pf[far], 1)[0]
+    near = z < 0.0025
+    kn = np.sum(z[near]*pf[near])/np.sum(z[near]**2)
+    return dict(far=kf, near=kn, z=z, pf=pf, t=float(ts[-1].split(os.sep)[-2]), zs=zs)
+
+
+def pct(a, b):
+    return 100*(float(a)/float(b) - 1)
+
+
+out = ["# validation/dilatancy: tables (post.py)\n"]
+out.append("Q against the paper's fitted model: Eq. (1) (Q0) for an open top, Eq. (23) "
+           "otherwise. phi_o = Q/(rho_p Q_region) is the flux-weighted packing at the orifice; "
+           "Eq. (2) with Table I row 1 gives 0.41 for D 10 mm, d 538 um (0.49 without xi_phi).\n")
+out.append("| run | top | Q_air [L/min] | d [um] | dilatancy | Q [g/s] | model [g/s] | Q/model - 1 | phi_o | CPU [s] |")
+out.append("|---|---|---|---|---|---|---|---|---|---|")
+for r in rows:
+    if r.get("rc") != "0" or not r.get("Q"):
+        out.append(f"| {r['name']} | {r['top']} | {r['Qair_lpm']} | {float(r['d'])*1e6:.0f} | "
+                   f"{r['dilatancy']} {r['coeffs']} | failed (rc {r.get('rc')}) | | | | |")
+        continue
+    model = r["Q0Model"] if r["top"] == "open" else r["QModel"]
+    reg = steady(os.path.join(runs, r["name"]), "regionFlow")
+    phio = f"{float(r['Q'])/(RHO_P*float(reg['Q'])):.3f}" if reg.get("Q") else ""
+    out.append(f"| {r['name']} | {r['top']} | {r['Qair_lpm']} | {float(r['d'])*1e6:.0f} | "
+               f"{r['dilatancy']} {r['coeffs']} | {1e3*float(r['Q']):.2f} | {1e3*float(model):.2f} | "
+               f"{pct(r['Q'], model):+.1f} % | {phio} | {r['cpu']} |")
+
+# Fig. 3(b)
+out.append("\n## Pore pressure on the axis (Fig. 3b: 3856 Pa/m far, about 58010 Pa/m near)\n")
+out.append("Far: least-squares slope of pf(z) over 30 mm < z < free surface - 10 mm. "
+           "Near: slope through pf(0) = 0 over z < D/4.\n")
+out.append("| run | t [s] | far [Pa/m] | vs 3856 | near [Pa/m] | vs 58010 | near/far |")
+out.append("|---|---|---|---|---|---|---|")
+plt.figure(figsize=(6.4, 4.4))
+for name in ("row1-q12", "none-row1-q12", "sens-K-row1-q12"):
+    s = axis_slopes(os.path.join(runs, name))
+    if not s:
+        continue
+    out.append(f"| {name} | {s['t']:g} | {s['far']:.0f} | {pct(s['far'], FAR_REF):+.1f} % | "
+               f"{s['near']:.0f} | {pct(s['near'], NEAR_REF):+.1f} % | {s['near']/s['far']:.1f} |")
+    m = s["z"] < s["zs"]
+    plt.plot(1e3*s["z"][m], s["pf"][m], label=f"{name} (t {s['t']:g} s)")
+zz = np.linspace(0.0, 0.1, 50)
+plt.plot(1e3*zz, 3856*zz + 541.6, "k:", label="paper, far: 3856 z + 541.6")
+zn = np.linspace(0, 0.01, 10)
+plt.plot(1e3*zn, 58010*zn, "k--", lw=0.8, label="paper, near: 58010 z")
+plt.xlabel("z [mm]"); plt.ylabel("p_f [Pa]"); plt.ylim(0, 1000); plt.xlim(0, 110)
+plt.title("Row 1, d 538 um, Q_air 12 L/min: pore pressure on the axis")
+plt.legend(fontsize=7); plt.tight_layout()
+plt.savefig(os.path.join(here, "pf_axis.png"), dpi=110); plt.close()
+
+# Q against Q_air, row 1 d 538 um
+top = os.path.abspath(os.path.join(here, "..", ".."))
+qa = np.linspace(0, 40, 41)/6e4
+try:
+    txt = subprocess.run(["siloFlowRate", "-silo", "cylinderBottomDisk", "-d", "538e-6", "-csv",
+                          "-Qair", "(" + " ".join(f"{q:g}" for q in qa) + ")"],
+                         capture_output=True, text=True, check=True).stdout
+    a = np.array([[float(x) for x in l.split(",")] for l in txt.splitlines()
+                  if l and l[0].isdigit()])
+except Exception:
+    a = None
+plt.figure(figsize=(6.4, 4.4))
+if a is not None:
+    plt.plot(a[:, 0]*6e4, 1e3*a[:, 1], "k-", label="Eq. (23), Table I row 1 (fit to the experiments)")
+    plt.axhline(1e3*a[0, 2], color="k", ls=":", lw=0.8, label="Eq. (1): Q0, open top")
+for lab, pick, mk in (("PailhaPouliquen dilatancy", lambda r: r["dilatancy"] != "none", "o"),
+                      ("none (incompressible continuum)", lambda r: r["dilatancy"] == "none", "s")):
+    pts = [(float(r["Qair_lpm"]), 1e3*float(r["Q"]), r["top"]) for r in rows
+           if r.get("Q") and r["row"] == "row1" and abs(float(r["d"]) - 538e-6) < 1e-9 and pick(r)
+           and r["name"].startswith(("row1-", "none-row1-"))]
+    for tb, fill in (("inject", True), ("open", False)):
+        p = sorted((q, Q) for q, Q, t in pts if t == tb)
+        if p:
+            plt.plot(*zip(*p), mk + ("-" if tb == "inject" else ""), mfc=None if fill else "none",
+                     label=f"{lab}, {'closed/injected top' if tb == 'inject' else 'open top'}")
+prev = sorted((float(r["Qair_lpm"]), 1e3*float(r["Q"])) for n, r in none_rows.items()
+              if n.startswith("sweep-d538-") and r.get("Q"))
+if prev:
+    plt.plot(*zip(*prev), "s--", color="grey", mfc="none",
+             label="none, validation/row1Axi (same mesh)")
+plt.xlabel("Q_air [L/min]"); plt.ylabel("Q [g/s]")
+plt.title("Row 1 (L 60, D 10 mm, d 538 um), axisymmetric, dx 1 mm")
+plt.legend(fontsize=7); plt.tight_layout()
+plt.savefig(os.path.join(here, "Q_vs_Qair.png"), dpi=110); plt.close()
+
+open(os.path.join(here, "tables.md"), "w").write("\n".join(out) + "\n")
+print("\n".join(out))
