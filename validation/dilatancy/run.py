@@ -5,8 +5,9 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
 
     validation/dilatancy/run.py GROUP ...      (groups below; default all)
 
-  calib  : row 1 axi, d 538 um, top open, no air: K = 4, 8, 16
-           (the one calibration: K)
+  calib  : row 1 axi, d 538 um, top open, no air: K = 4, 7, 8, 16 (and K 7
+           with the lag tau 2e-3 s): the sensitivity to K (the runs use
+           K = 4 from Pailha and Pouliquen 2009; nothing is calibrated)
   row1   : row 1 axi, d 538 um: open top; closed top without air; Q_air
            6, 12, 24 L/min; d 190 and 1129 um at 12 L/min
   none   : the same row 1 points without dilatancy (today's continuum)
@@ -14,7 +15,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            default tutorial meshes, and row 1 in 3D
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
 
-Two runs at a time on the 2 cores.  Writes results.csv; post.py tabulates
+JOBS runs at a time (default 2); ONLY=name,name picks runs.  Writes results.csv; post.py tabulates
 and plots.  Every run's case stays in runs/NAME (git-ignored).
 """
 import os, re, sys
@@ -26,7 +27,7 @@ top = os.path.abspath(os.path.join(here, "..", ".."))
 tuts = os.path.join(top, "tutorials")
 runs = os.path.join(here, "runs")
 
-K_CAL = float(os.environ.get("K_CAL", "4"))   # the calibrated K (calib group)
+K_CAL = float(os.environ.get("K_CAL", "4"))   # K of the runs (Pailha and Pouliquen 2009)
 
 TUT = {
     "row1": ("cylinderBottomDisk/axi", 538e-6, 2e-4, []),
@@ -89,9 +90,11 @@ if not os.environ.get("WM_PROJECT_DIR"):
 jobs = []
 want = sys.argv[1:] or ["calib", "row1", "none", "rows", "sens"]
 if "calib" in want:
-    for K in (4, 8, 16):
+    for K in (4, 7, 8, 16):
         jobs.append(dict(name=f"calib-K{K}", row="row1", qlpm=0, top_bc="open",
                          coeffs=dict(K=K), endTime=0.16))
+    jobs.append(dict(name="calib-K7-tau2e-3", row="row1", qlpm=0, top_bc="open",
+                     coeffs=dict(K=7, dilatationRelaxationTime=2e-3), endTime=0.16))
 if "row1" in want or "none" in want:
     pts = [("open", 0, None, "open"), ("closed", 0, None, "inject"),
            ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
@@ -99,7 +102,8 @@ if "row1" in want or "none" in want:
            ("d1129-q12", 12, 1129e-6, "inject")]
     for tag, q, d, tb in pts:
         if "row1" in want:
-            jobs.append(dict(name=f"row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb))
+            jobs.append(dict(name=f"row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb,
+                             endTime=0.16 if tb == "open" else 0.12))
         if "none" in want:
             jobs.append(dict(name=f"none-row1-{tag}", row="row1", qlpm=q, d=d,
                              top_bc=tb, dil=False))

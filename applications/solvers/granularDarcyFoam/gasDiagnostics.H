@@ -4,8 +4,6 @@
 // the log tells whether Darcy would do.
 if (gasCoupled && runTime.writeTime())
 {
-    const scalar aBed = drag->a(phib.value());
-    const scalar bBed = drag->b(phib.value());
     forAll(pf.boundaryField(), patchi)
     {
         const fvPatchScalarField& pfp = pf.boundaryField()[patchi];
@@ -13,6 +11,13 @@ if (gasCoupled && runTime.writeTime())
         const scalarField& magSf = mesh.magSf().boundaryField()[patchi];
         const scalar S = gSum(magSf);
         if (S <= 0) { continue; }
+        // the packing next to the patch (phib without dilatancy)
+        const scalar phiP = dilatant
+          ? gSum(packingPtr().boundaryField()[patchi].patchInternalField()
+               *magSf)/S
+          : phib.value();
+        const scalar aBed = drag->a(phiP);
+        const scalar bBed = drag->b(phiP);
         const scalarField sn(pfp.snGrad());
         const scalarField& Kp = Kpf.boundaryField()[patchi];
         const scalar gradN = gSum(sn*magSf)/S;
@@ -22,6 +27,10 @@ if (gasCoupled && runTime.writeTime())
         if (mag(g.value()) > SMALL)
         {
             Info<< " (" << gradN/(rhoG.value()*mag(g.value())) << " rho_b g)";
+        }
+        if (dilatant)
+        {
+            Info<< ", packing " << phiP;
         }
         Info<< ", mean |w| " << w << " m/s, Re_p "
             << drag->Rep(w) << ", inertial/viscous drag "
