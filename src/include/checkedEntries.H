@@ -22,6 +22,13 @@ Description
     Read dimensioned scalar coefficients from a dictionary with their
     expected dimensions and a valid range; anything outside the range stops
     with a FatalIOError naming the file, the keyword, the value and the range.
+    A value that is not a number or a dimension set that does not match
+    stops the same way (a clean exit, no stack trace).
+
+    checkKeywords(dict, validNames) stops on any keyword of dict that is not
+    valid, naming the nearest valid one (edit distance); coeffsDict(dict,
+    name) is optionalSubDict that refuses a near miss of the
+    sub-dictionary's name.
 
     Header-only; shared by the project's libraries.
 
@@ -33,6 +40,11 @@ Description
 #include "dictionary.H"
 #include "dimensionedScalar.H"
 #include "IOstreams.H"
+#include "ITstream.H"
+#include "SubList.H"
+#include "wordList.H"
+#include <cctype>
+#include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,7 +104,62 @@ inline void check
     }
 }
 
-//- Mandatory dimensioned entry with dimension and range check
+//- Edit (Levenshtein) distance between two keywords, case-insensitive
+inline label editDistance(const std::string& a, const std::string& b)
+{
+    const label na = a.size(), nb = b.size();
+    List<label> prev(nb + 1), cur(nb + 1);
+    for (label j = 0; j <= nb; ++j) { prev[j] = j; }
+    for (label i = 1; i <= na; ++i)
+    {
+        cur[0] = i;
+        for (label j = 1; j <= nb; ++j)
+        {
+            const bool same =
+                std::tolower(a[i-1]) == std::tolower(b[j-1]);
+            cur[j] = min(min(prev[j] + 1, cur[j-1] + 1),
+                prev[j-1] + (same ? 0 : 1));
+        }
+        prev = cur;
+    }
+    return prev[nb];
+}
+
+
+//- A keyword of dict that is a near miss of key (a likely misspelling),
+//  or empty
+inline word nearMiss(const dictionary& dict, const word& key)
+{
+    for (const entry& e : dict)
+    {
+        const word& k = e.keyword();
+        const label tol = max(label(1), label(key.size()/3));
+        if (k != key && editDistance(k, key) <= tol)
+        {
+            return k;
+        }
+    }
+    return word::null;
+}
+
+
+//- Write the tokens of an entry as the user typed them (near enough)
+inline void writeTokens(Ostream& os, const tokenList& toks)
+{
+    forAll(toks, i)
+    {
+        if (i) { os << ' '; }
+        os  << toks[i];
+    }
+}
+
+
+//- Mandatory dimensioned entry with dimension and range check.
+//  Accepted forms: "key value;", "key [dims] value;" and the old
+//  "key name [dims] value;".  Anything else (a word for the value, a
+//  wrong dimension set, trailing tokens, a non-finite value) stops with a
+//  FatalIOError naming the file, the keyword and what was expected, and
+//  exits cleanly (no stack trace).
 inline dimensionedScalar get
 (
     const dictionary& dict,
@@ -101,19 +168,108 @@ inline dimensionedScalar get
     const range& r
 )
 {
-    if (!dict.found(key))
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+    if (!eptr)
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' not found in dictionary "
             << dict.name() << " (expected dimensions " << dims
             << ", valid range ";
         r.write(FatalIOError);
-        FatalIOError << ")" << exit(FatalIOError);
+        FatalIOError << ")";
+        const word miss(nearMiss(dict, key));
+        if (miss.size())
+        {
+            FatalIOError
+                << ": the dictionary has '" << miss << "', did you mean '"
+                << key << "'?";
+        }
+        FatalIOError << exit(FatalIOError);
     }
-    dimensionedScalar ds(key, dims, dict);
+    if (eptr->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is a sub-dictionary; expected a number with dimensions "
+            << dims << exit(FatalIOError);
+    }
+
+    const tokenList& toks = eptr->stream();
+    const label n = toks.size();
+    label i = 0;
+
+    // Optional name
+    if (n > 1 && toks[0].isWord()) { ++i; }
+
+    // Optional dimension set [ ... ]
+    dimensionSet given(dims);
+    scalar mult = 1;
+    if (i < n && toks[i].isPunctuation()
+     && toks[i].pToken() == token::BEGIN_SQR)
+    {
+        label j = i;
+        while (j < n && !(toks[j].isPunctuation()
+            && toks[j].pToken() == token::END_SQR))
+        {
+            ++j;
+        }
+        bool ok = j < n;
+        if (ok)
+        {
+            const bool throwing = FatalIOError.throwExceptions();
+            const bool throwing2 = FatalError.throwExceptions();
+            try
+            {
+                ITstream dis(dict.name() + '.' + key,
+                    SubList<token>(toks, j - i + 1, i));
+                given.read(dis, mult);
+            }
+            catch (const Foam::error&)
+            {
+                ok = false;
+            }
+            FatalIOError.throwExceptions(throwing);
+            FatalError.throwExceptions(throwing2);
+        }
+        if (!ok)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' in dictionary " << dict.name()
+                << " has an unreadable dimension set: '" << key << ' ';
+            writeTokens(FatalIOError, toks);
+            FatalIOError
+                << "'; expected dimensions " << dims << exit(FatalIOError);
+        }
+        if (given != dims)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' in dictionary " << dict.name()
+                << " has the dimensions " << given
+                << ", which do not match the expected dimensions " << dims
+                << exit(FatalIOError);
+        }
+        i = j + 1;
+    }
+
+    // The value: exactly one finite number
+    if (i != n - 1 || !toks[i].isNumber() || !std::isfinite(toks[i].number()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " is not a number: '" << key << ' ';
+        writeTokens(FatalIOError, toks);
+        FatalIOError
+            << ";'. Expected 'key value;' or 'key " << dims
+            << " value;' with a finite value in ";
+        r.write(FatalIOError);
+        FatalIOError << exit(FatalIOError);
+    }
+
+    dimensionedScalar ds(key, dims, mult*toks[i].number());
     check(dict, key, ds.value(), r);
     return ds;
 }
+
 
 //- Optional dimensioned entry with default, dimension and range check
 inline dimensionedScalar getOrDefault
@@ -130,6 +286,78 @@ inline dimensionedScalar getOrDefault
         return dimensionedScalar(key, dims, deflt);
     }
     return get(dict, key, dims, r);
+}
+
+
+// * * * * * * * * * * * * * * Keyword checking  * * * * * * * * * * * * * * //
+
+//- The valid name nearest to key, or empty if none is plausibly meant
+//  (distance at most max(2, a third of the key's length))
+inline word nearest(const word& key, const wordList& valid)
+{
+    word best;
+    label bestDist = labelMax;
+    for (const word& v : valid)
+    {
+        const label dist = editDistance(key, v);
+        if (dist < bestDist) { bestDist = dist; best = v; }
+    }
+    const label tol = max(label(2), label(key.size()/3));
+    return bestDist <= tol ? best : word::null;
+}
+
+
+//- Stop on any keyword of dict that is not in valid, naming the nearest
+//  valid one.  The FoamFile header is ignored.
+inline void checkKeywords(const dictionary& dict, const wordList& valid)
+{
+    for (const entry& e : dict)
+    {
+        const word& k = e.keyword();
+        if (k == "FoamFile" || valid.found(k)) { continue; }
+
+        const word best(nearest(k, valid));
+        FatalIOErrorInFunction(dict)
+            << "Unknown keyword '" << k << "' (line " << e.startLineNumber()
+            << ") in dictionary " << dict.name();
+        if (best.size())
+        {
+            FatalIOError << ": did you mean '" << best << "'?";
+        }
+        FatalIOError
+            << nl << "Valid keywords: " << flatOutput(valid)
+            << exit(FatalIOError);
+    }
+}
+
+
+//- The coefficients sub-dictionary 'name' of dict if present, otherwise
+//  dict itself (as optionalSubDict), but stop when dict holds a
+//  sub-dictionary whose name is a near miss of 'name' (a misspelt
+//  <model>Coeffs would otherwise be ignored silently)
+inline const dictionary& coeffsDict(const dictionary& dict, const word& name)
+{
+    if (dict.isDict(name))
+    {
+        return dict.subDict(name);
+    }
+    for (const entry& e : dict)
+    {
+        const word& k = e.keyword();
+        if
+        (
+            e.isDict()
+         && editDistance(k, name) <= max(label(2), label(name.size()/3))
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "Sub-dictionary '" << k << "' (line "
+                << e.startLineNumber() << ") in dictionary " << dict.name()
+                << " is not used: did you mean '" << name << "'?"
+                << exit(FatalIOError);
+        }
+    }
+    return dict;
 }
 
 } // End namespace checkedEntries

@@ -78,6 +78,10 @@ Description
 #include "checkedEntries.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
+#include "wedgePolyPatch.H"
+#include "OStringStream.H"
+#include "IFstream.H"
+#include <fstream>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -93,11 +97,13 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "checkRestart.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
+    #include "checkStartup.H"
     #include "initContinuityErrs.H"
     #include "gasStartup.H"
     #include "CourantNo.H"

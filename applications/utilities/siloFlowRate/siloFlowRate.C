@@ -56,26 +56,50 @@ Usage
 #include "IStringStream.H"
 #include "scalarList.H"
 #include <cstdio>
+#include <cmath>
+#include <sstream>
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-// Parse one value or a list of values
-scalarList parseList(const string& s)
+// One option value as a finite number, or a fatal error naming the option
+scalar parseValue(const word& opt, const std::string& s)
 {
-    string t(s);
+    scalar v = 0;
+    if (!readScalar(s, v) || !std::isfinite(v))
+    {
+        FatalErrorInFunction
+            << "Option -" << opt << ": '" << s.c_str()
+            << "' is not a finite number" << exit(FatalError);
+    }
+    return v;
+}
+
+
+// Parse one value or a list of values: "2e-4", "0,1e-4", "(0 1e-4 2e-4)"
+scalarList parseList(const word& opt, const std::string& s)
+{
+    std::string t(s);
     for (char& c : t)
     {
-        if (c == ',' || c == ';') { c = ' '; }
+        if (c == ',' || c == ';' || c == '(' || c == ')') { c = ' '; }
     }
-    if (t.find('(') == string::npos)
+    DynamicList<scalar> l;
+    std::istringstream is(t);
+    std::string item;
+    while (is >> item)
     {
-        t = "(" + t + ")";
+        l.append(parseValue(opt, item));
     }
-    IStringStream is(t);
-    scalarList l(is);
-    return l;
+    if (l.empty())
+    {
+        FatalErrorInFunction
+            << "Option -" << opt << ": '" << s.c_str()
+            << "' holds no value; give one value (2e-4) or a list"
+            << " ('(0 1e-4 2e-4)' or 0,1e-4)" << exit(FatalError);
+    }
+    return scalarList(l);
 }
 
 
@@ -101,6 +125,7 @@ int main(int argc, char *argv[])
         {"D", "orifice diameter (disk), width (bottom slot) or height"
               " (lateral slot) [m]"},
         {"W", "slot width [m]"},
+        {"T", "box thickness [m] (box presets; default W)"},
         {"d", "grain diameter [m]"},
         {"phib", "bulk volume fraction, in (0,1)"},
         {"rhoP", "grain density [kg/m3]"},
@@ -148,7 +173,7 @@ int main(int argc, char *argv[])
     {
         if (args.found(o[0]))
         {
-            dict.add(word(o[0]), args.get<scalar>(o[0]));
+            dict.add(word(o[0]), parseValue(o[0], args[o[0]]));
         }
     }
     dict.add("darcy", args.found("darcy"));
@@ -158,7 +183,7 @@ int main(int argc, char *argv[])
     scalarList Qair(1, Zero);
     if (args.found("Qair"))
     {
-        Qair = parseList(args["Qair"]);
+        Qair = parseList("Qair", args["Qair"]);
     }
     forAll(Qair, i)
     {

@@ -90,6 +90,12 @@ public:
 
     // Member Functions
 
+        //- Names of the coefficients in <model>Coeffs
+        virtual wordList coeffNames() const
+        {
+            return wordList({"A", "B"});
+        }
+
         virtual scalar kappaV(const scalar phi, const scalar d) const;
 
         virtual scalar invKappaI(const scalar phi, const scalar d) const;

@@ -86,6 +86,12 @@ public:
 
     // Member Functions
 
+        //- Names of the coefficients in <model>Coeffs
+        virtual wordList coeffNames() const
+        {
+            return wordList({"kappaV", "kappaI"});
+        }
+
         virtual scalar kappaV(const scalar, const scalar) const
         {
             return kappaV_;

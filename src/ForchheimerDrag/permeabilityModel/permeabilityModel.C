@@ -18,6 +18,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "permeabilityModel.H"
+#include "checkedEntries.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,9 +46,35 @@ void Foam::permeabilityModel::checkPhi(const scalar phi, const char* law)
 
 Foam::permeabilityModel::permeabilityModel(const dictionary& dict)
 :
-    coeffs_(dict.optionalSubDict(dict.get<word>("permeabilityModel")
-        + "Coeffs"))
+    coeffs_
+    (
+        checkedEntries::coeffsDict
+        (
+            dict, dict.get<word>("permeabilityModel") + "Coeffs"
+        )
+    )
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::permeabilityModel::keywords(const dictionary& dict)
+{
+    wordList k({"permeabilityModel"});
+    if (dict.found("permeabilityModel"))
+    {
+        const word coeffsName(dict.get<word>("permeabilityModel") + "Coeffs");
+        if (dict.isDict(coeffsName))
+        {
+            k.append(coeffsName);
+        }
+        else
+        {
+            k.append(New(dict)->coeffNames());
+        }
+    }
+    return k;
+}
 
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
@@ -70,7 +97,18 @@ Foam::permeabilityModel::New(const dictionary& dict)
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<permeabilityModel>(cstrIter()(dict));
+    autoPtr<permeabilityModel> model(cstrIter()(dict));
+
+    // Unknown keywords in <model>Coeffs stop with the nearest valid name
+    const word coeffsName(modelType + "Coeffs");
+    if (dict.isDict(coeffsName))
+    {
+        checkedEntries::checkKeywords
+        (
+            dict.subDict(coeffsName), model->coeffNames()
+        );
+    }
+    return model;
 }
 
 

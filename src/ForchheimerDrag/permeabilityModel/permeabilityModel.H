@@ -135,6 +135,13 @@ public:
 
         //- Is the inertial (Forchheimer) term absent?
         virtual bool darcyOnly() const { return false; }
+
+        //- Names of the coefficients in <model>Coeffs
+        virtual wordList coeffNames() const { return wordList(); }
+
+        //- Keywords of dict read by the selected model: permeabilityModel
+        //  and <model>Coeffs (or its coefficients, given at the top level)
+        static wordList keywords(const dictionary& dict);
 };
 
 

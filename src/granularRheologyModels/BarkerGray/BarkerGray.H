@@ -100,6 +100,12 @@ public:
 
     // Member Functions
 
+        //- Names of the coefficients in <law>Coeffs
+        virtual wordList coeffNames() const
+        {
+            return wordList({"muS", "deltaMu", "I0", "IN"});
+        }
+
         scalar IN() const { return IN_; }
 
         //- Friction coefficient

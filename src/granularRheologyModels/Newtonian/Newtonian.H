@@ -81,6 +81,12 @@ public:
 
     // Member Functions
 
+        //- Names of the coefficients in <law>Coeffs
+        virtual wordList coeffNames() const
+        {
+            return wordList({"eta"});
+        }
+
         virtual scalar mu(const scalar) const { return 0; }
 
         virtual scalar eta(const scalar, const scalar) const

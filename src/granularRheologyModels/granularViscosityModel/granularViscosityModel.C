@@ -126,8 +126,13 @@ Foam::granularViscosityModel::granularViscosityModel
 )
 :
     dict_(dict),
-    coeffs_(dict.optionalSubDict(dict.get<word>("granularViscosityModel")
-        + "Coeffs")),
+    coeffs_
+    (
+        checkedEntries::coeffsDict
+        (
+            dict, dict.get<word>("granularViscosityModel") + "Coeffs"
+        )
+    ),
     d_(checkedEntries::get(dict, "d", dimLength, checkedEntries::positive())),
     rhoP_
     (
@@ -162,6 +167,33 @@ Foam::granularViscosityModel::granularViscosityModel
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::granularViscosityModel::keywords() const
+{
+    wordList k({"granularViscosityModel", "d", "rhoP", "etaMax", "etaMin"});
+    const word coeffsName(dict_.get<word>("granularViscosityModel") + "Coeffs");
+    if (dict_.isDict(coeffsName))
+    {
+        k.append(coeffsName);
+    }
+    else
+    {
+        // Coefficients given at the top level
+        k.append(coeffNames());
+    }
+    return k;
+}
+
+
+void Foam::granularViscosityModel::checkCoeffKeywords() const
+{
+    const word coeffsName(dict_.get<word>("granularViscosityModel") + "Coeffs");
+    if (dict_.isDict(coeffsName))
+    {
+        checkedEntries::checkKeywords(dict_.subDict(coeffsName), coeffNames());
+    }
+}
+
 
 Foam::scalar Foam::granularViscosityModel::I
 (

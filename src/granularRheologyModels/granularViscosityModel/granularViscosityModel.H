@@ -180,6 +180,18 @@ public:
             const dictionary& coeffs() const { return coeffs_; }
 
 
+        // Keywords
+
+            //- Names of the law's coefficients (in <law>Coeffs)
+            virtual wordList coeffNames() const { return wordList(); }
+
+            //- Top-level keywords of granularProperties this model reads
+            wordList keywords() const;
+
+            //- Stop on an unknown keyword in <law>Coeffs (called by New)
+            void checkCoeffKeywords() const;
+
+
         // Pointwise law (SI units)
 
             //- Friction coefficient mu(I)

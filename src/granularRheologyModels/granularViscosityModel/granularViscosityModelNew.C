@@ -41,7 +41,9 @@ Foam::granularViscosityModel::New(const dictionary& dict)
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<granularViscosityModel>(cstrIter()(dict));
+    autoPtr<granularViscosityModel> model(cstrIter()(dict));
+    model->checkCoeffKeywords();
+    return model;
 }
 
 

@@ -106,6 +106,12 @@ public:
 
     // Member Functions
 
+        //- Names of the coefficients in <law>Coeffs
+        virtual wordList coeffNames() const
+        {
+            return wordList({"muS", "deltaMu", "I0"});
+        }
+
         scalar muS() const { return muS_.value(); }
         scalar deltaMu() const { return deltaMu_.value(); }
         scalar I0() const { return I0_.value(); }

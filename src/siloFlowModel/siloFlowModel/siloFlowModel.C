@@ -20,6 +20,7 @@ License
 #include "siloFlowModel.H"
 #include "checkedEntries.H"
 #include "mathematicalConstants.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -33,7 +34,84 @@ const Foam::wordList Foam::siloFlowModel::presets
 });
 
 
+const Foam::wordList Foam::siloFlowModel::keywords
+({
+    "silo", "shape", "orifice", "orificeShape", "L", "T", "D", "W", "d",
+    "phib", "rhoP", "rhoF", "etaF", "g", "C0", "C0l", "beta", "alphaD",
+    "alphaW", "gamma2", "lambda", "xiPhi", "A", "darcy"
+});
+
+
 // * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::string Foam::siloFlowModel::geometryError
+(
+    const word& shape,
+    const bool lateral,
+    const bool disk,
+    const scalar L,
+    const scalar T,
+    const scalar D,
+    const scalar W,
+    const scalar d
+)
+{
+    // The inequalities of bin/siloMesh's validate() (tests/siloGeometry
+    // runs both on the same geometries)
+    OStringStream os;
+    const bool cyl = (shape == "cylinder");
+    const scalar Wd = disk ? D : W;
+    if (!lateral)
+    {
+        if (cyl && disk && !(D < L))
+        {
+            os  << "bottom disk needs 0 < D < L: D = " << D << " m, L = "
+                << L << " m";
+        }
+        else if (cyl && !disk && !(Foam::sqrt(sqr(D) + sqr(W)) < L))
+        {
+            os  << "bottom slot must fit in the floor, sqrt(D^2 + W^2) < L: "
+                << "D = " << D << " m, W = " << W << " m, L = " << L << " m";
+        }
+        else if (!cyl && disk && !(D < min(L, T)))
+        {
+            os  << "bottom disk needs 0 < D < min(L, T): D = " << D
+                << " m, L = " << L << " m, T = " << T << " m";
+        }
+        else if (!cyl && !disk && !(D < L))
+        {
+            os  << "bottom slot needs 0 < D < L: D = " << D << " m, L = "
+                << L << " m";
+        }
+        else if (!cyl && !disk && W > T*(1 + 1e-12))
+        {
+            os  << "bottom slot needs 0 < W <= T: W = " << W << " m, T = "
+                << T << " m";
+        }
+    }
+    else
+    {
+        if (cyl && !(Wd < L))
+        {
+            os  << "lateral orifice needs width < L: "
+                << (disk ? "D = " : "W = ") << Wd << " m, L = " << L << " m";
+        }
+        else if (!cyl && Wd > T*(1 + 1e-12))
+        {
+            os  << "lateral orifice on a box wall needs width <= T: "
+                << (disk ? "D = " : "W = ") << Wd << " m, T = " << T << " m";
+        }
+    }
+    if (os.str().empty() && !(d < min(D, Wd)))
+    {
+        os  << "the grain must be smaller than the orifice, d < min(D, W): "
+            << "d = " << d << " m, D = " << D << " m"
+            ;
+        if (!disk) { os << ", W = " << W << " m"; }
+    }
+    return os.str();
+}
+
 
 Foam::dictionary Foam::siloFlowModel::presetDict
 (
@@ -185,6 +263,34 @@ Foam::siloFlowModel::siloFlowModel(const dictionary& dict)
     lambda_ = getOrDefault(p, "lambda", dimless, 1, positive()).value();
     xiPhi_ = getOrDefault(p, "xiPhi", dimless, 1, positive()).value();
     A_ = getOrDefault(p, "A", dimless, 1, positive()).value();
+
+    // Geometry: the rules of bin/siloMesh.  The shape comes from the preset
+    // name (cylinder..., box...) or 'shape'; a box's thickness T defaults
+    // to the slot width W (the slot spans the thickness, as in the paper)
+    {
+        word shape(p.getOrDefault<word>("shape",
+            silo_.find("box") == 0 ? "box" : "cylinder"));
+        if (shape != "cylinder" && shape != "box")
+        {
+            FatalIOErrorInFunction(p)
+                << "Entry 'shape' = " << shape << " in " << p.name()
+                << " is not valid: choose cylinder or box"
+                << exit(FatalIOError);
+        }
+        const scalar T =
+            getOrDefault(p, "T", dimLength, W_, positive()).value();
+        const string err
+        (
+            geometryError(shape, lateral_, disk_, L_, T, D_, W_, d_)
+        );
+        if (!err.empty())
+        {
+            FatalIOErrorInFunction(p)
+                << "Geometry of the " << shape << " silo (silo " << silo_
+                << ") in " << p.name() << ": " << err.c_str()
+                << exit(FatalIOError);
+        }
+    }
 
     if (alphaD_ >= 1 || alphaW_ >= 1)
     {

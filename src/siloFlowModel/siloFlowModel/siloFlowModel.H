@@ -152,6 +152,26 @@ public:
     //  and the valid names if unknown)
     static dictionary presetDict(const word& name, const dictionary& context);
 
+    //- Keywords the model reads (presets, geometry, material, fit)
+    static const wordList keywords;
+
+    //- Geometry rules shared with bin/siloMesh (same inequalities): the
+    //  orifice fits in the silo and the grain is smaller than the orifice.
+    //  shape is "cylinder" or "box"; T is the box thickness (ignored for a
+    //  cylinder).  Returns an empty string when the geometry is valid,
+    //  otherwise why not.
+    static string geometryError
+    (
+        const word& shape,
+        const bool lateral,
+        const bool disk,
+        const scalar L,
+        const scalar T,
+        const scalar D,
+        const scalar W,
+        const scalar d
+    );
+
 
     // Constructors
 

@@ -1,0 +1,175 @@
+// ---------------------------------------------------------------------------
+// Restart after a kill during a write (included before createTime.H).
+//
+// With 'startFrom latestTime', a run killed while it wrote a time directory
+// leaves that directory incomplete: fields missing, or a field cut short.
+// OpenFOAM would restart from it and stop ("cannot find file"), or read a
+// truncated field.  Here the latest time directories are checked, newest
+// first; an incomplete one is renamed <time>.incomplete (kept, nothing is
+// deleted) and the run restarts from the newest complete one, saying so.
+//
+// Complete means: every file of the previous written time directory (or,
+// when the previous one is the initial directory, U, p_rgh, alpha.grains
+// and uniform/time) is present, and every file ends with OpenFOAM's
+// closing divider line "// ****...**** //".  The check runs before createTime because Time
+// fixes the start time, its index and the write schedule when it is
+// constructed; renaming first lets Time start from the right directory.
+// In parallel each rank checks its processor directory and all ranks fall
+// back to the same time.
+// ---------------------------------------------------------------------------
+
+{
+    const fileName controlDictPath
+    (
+        args.rootPath()/args.globalCaseName()/"system"/"controlDict"
+    );
+    word startFrom("startTime");
+    {
+        const bool throwing = FatalIOError.throwExceptions();
+        const bool throwing2 = FatalError.throwExceptions();
+        try
+        {
+            IFstream cis(controlDictPath);
+            if (cis.good())
+            {
+                const dictionary cd(cis);
+                startFrom = cd.getOrDefault<word>("startFrom", "startTime");
+            }
+        }
+        catch (const Foam::error&)
+        {
+            // Let Time report a broken controlDict
+        }
+        FatalIOError.throwExceptions(throwing);
+        FatalError.throwExceptions(throwing2);
+    }
+
+    if (startFrom == "latestTime")
+    {
+        const fileName casePath(args.path());
+
+        // Time directories, oldest first ("constant" excluded)
+        instantList times;
+        for (const instant& t : Time::findTimes(casePath))
+        {
+            scalar v;
+            if (t.name() != "constant" && readScalar(t.name(), v))
+            {
+                times.append(t);
+            }
+        }
+
+        // All regular files below dir, as paths relative to dir
+        auto listFiles = [](const fileName& dir)
+        {
+            DynamicList<fileName> files;
+            DynamicList<fileName> todo(1, fileName::null);
+            while (todo.size())
+            {
+                const fileName rel(todo.remove());
+                const fileName abs(rel.empty() ? dir : dir/rel);
+                for (const fileName& f : readDir(abs, fileName::FILE, false))
+                {
+                    files.append(rel.empty() ? f : rel/f);
+                }
+                for
+                (
+                    const fileName& s
+                  : readDir(abs, fileName::DIRECTORY, false)
+                )
+                {
+                    todo.append(rel.empty() ? s : rel/s);
+                }
+            }
+            return fileNameList(files);
+        };
+
+        // Is a file of a time directory cut short?  Every file OpenFOAM
+        // writes there ends with its closing divider line (compressed
+        // files are only checked for being non-empty)
+        auto truncated = [](const fileName& f)
+        {
+            std::ifstream is(f, std::ios::binary | std::ios::ate);
+            const std::streamoff size = is.tellg();
+            if (!is.good() || size <= 0) { return true; }
+            if (f.hasExt("gz")) { return false; }
+            const std::streamoff n = std::min<std::streamoff>(size, 200);
+            std::string tail(n, '\0');
+            is.seekg(size - n);
+            is.read(&tail[0], n);
+            return tail.find("// *******") == std::string::npos;
+        };
+
+        // Newest complete time: walk back from the latest
+        label usei = times.size() - 1;
+        List<string> why(times.size());
+        while (usei > 0)
+        {
+            const fileName dir(casePath/times[usei].name());
+            fileNameList required;
+            if (usei > 1)
+            {
+                required = listFiles(casePath/times[usei - 1].name());
+            }
+            else
+            {
+                required = fileNameList
+                ({
+                    "U", "p_rgh", "alpha.grains", fileName("uniform")/"time"
+                });
+            }
+            DynamicList<fileName> missing, cut;
+            for (const fileName& f : required)
+            {
+                if (!isFile(dir/f, false) && !isFile(dir/f + ".gz", false))
+                {
+                    missing.append(f);
+                }
+            }
+            for (const fileName& f : listFiles(dir))
+            {
+                if (truncated(dir/f)) { cut.append(f); }
+            }
+            if (missing.empty() && cut.empty())
+            {
+                break;
+            }
+            OStringStream os;
+            if (missing.size()) { os << "missing " << flatOutput(missing); }
+            if (missing.size() && cut.size()) { os << ", "; }
+            if (cut.size()) { os << "cut short " << flatOutput(cut); }
+            why[usei] = os.str();
+            --usei;
+        }
+
+        // The same fall-back time on every rank
+        scalar useTime = (usei >= 0 ? times[usei].value() : GREAT);
+        reduce(useTime, minOp<scalar>());
+
+        forAllReverse(times, ti)
+        {
+            if (!(times[ti].value() > useTime)) { break; }
+            const fileName dir(casePath/times[ti].name());
+            fileName kept(dir + ".incomplete");
+            for (label n = 1; exists(kept, false); ++n)
+            {
+                kept = dir + ".incomplete." + Foam::name(n);
+            }
+            Pout<< "--> Restart: time directory " << dir.name()
+                << " is incomplete";
+            if (why[ti].size()) { Pout<< " (" << why[ti].c_str() << ")"; }
+            Pout<< ", probably written when the run was killed; it is kept"
+                << " as " << kept.name() << " and the run restarts from "
+                << Time::timeName(useTime) << ", the last complete time"
+                << " directory" << endl;
+            if (!mv(dir, kept))
+            {
+                FatalErrorInFunction
+                    << "Cannot rename the incomplete time directory " << dir
+                    << " to " << kept << exit(FatalError);
+            }
+        }
+    }
+}
+
+// ************************************************************************* //
