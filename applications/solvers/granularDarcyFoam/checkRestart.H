@@ -135,9 +135,11 @@
                 break;
             }
             OStringStream os;
-            if (missing.size()) { os << "missing " << flatOutput(missing); }
-            if (missing.size() && cut.size()) { os << ", "; }
-            if (cut.size()) { os << "cut short " << flatOutput(cut); }
+            if (missing.size()) { os << "missing"; }
+            for (const fileName& f : missing) { os << ' ' << f.c_str(); }
+            if (missing.size() && cut.size()) { os << ";"; }
+            if (cut.size()) { os << "cut short:"; }
+            for (const fileName& f : cut) { os << ' ' << f.c_str(); }
             why[usei] = os.str();
             --usei;
         }

@@ -50,9 +50,16 @@
 }
 
 {
-    // alpha.grains in [0, 1]: MULES keeps it there to round-off, so a start
-    // field beyond that is an input error (setFields default, restart file)
-    const scalar tol = 1e-6;
+    // alpha.grains in [0, 1].  A field given by the user (no uniform/time
+    // in the start directory: setFields, an edited 0/) must be within
+    // round-off (1e-6), so 1.0001 or 1.5 stop.  A field the solver wrote
+    // is allowed MULES's own overshoot, measured up to 1e-5 on the 2D silo
+    // (validation/killRestart), with a margin: 1e-3.
+    const bool solverWritten
+    (
+        isFile(runTime.timePath()/"uniform"/"time")
+    );
+    const scalar tol = solverWritten ? 1e-3 : 1e-6;
     label nBad = 0;
     scalar badMin = GREAT, badMax = -GREAT;
     auto inspect = [&](const scalar a)
@@ -77,7 +84,9 @@
         FatalErrorInFunction
             << "Field alpha.grains in " << alpha1.objectPath() << " has "
             << nBad << " values outside the valid range [0, 1] (beyond a"
-            << " round-off of " << tol << "): from " << badMin << " to "
+            << " tolerance of " << tol
+            << (solverWritten ? " for a field the solver wrote" : "")
+            << "): from " << badMin << " to "
             << badMax << " (min " << gMin(alpha1.primitiveField()) << ", max "
             << gMax(alpha1.primitiveField()) << " in the cells)."
             << " Check setFieldsDict (defaultFieldValues, regions) or the"
