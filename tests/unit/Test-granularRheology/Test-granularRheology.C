@@ -28,6 +28,7 @@ Description
 
 #include "unitTest.H"
 #include "granularViscosityModel.H"
+#include "checkedEntries.H"
 #include "muI.H"
 #include "BarkerGray.H"
 #include "IStringStream.H"
@@ -41,7 +42,9 @@ dictionary granularDict(const word& law, const string& extra = "")
     (
         "granularViscosityModel " + law + "; d 538e-6; rhoP 2500;"
         " etaMax 50; etaMin 1e-3;"
-        " " + law + "Coeffs { muS 0.4; deltaMu 0.28; I0 0.4; eta 2; }"
+        " " + law + "Coeffs { "
+        + (law == "Newtonian" ? "eta 2;" : "muS 0.4; deltaMu 0.28; I0 0.4;")
+        + " }"
         + extra
     );
     return dictionary(is);
@@ -155,6 +158,37 @@ int main()
             " muICoeffs { muS 0.4; deltaMu 0.28; I0 0.4; }");
             granularViscosityModel::New(dictionary(is)); },
         {"imensions"});
+    expectFatal("a word for d is refused as not a number",
+        [](){ IStringStream is("granularViscosityModel muI; d abc;"
+            " rhoP 2500; etaMax 10;"
+            " muICoeffs { muS 0.4; deltaMu 0.28; I0 0.4; }");
+            granularViscosityModel::New(dictionary(is)); },
+        {"'d'", "not a number", "abc"});
+    expectFatal("an unknown coefficient names the nearest valid one",
+        [](){ IStringStream is("granularViscosityModel muI; d 1e-3;"
+            " rhoP 2500; etaMax 10;"
+            " muICoeffs { muS 0.4; deltaMu 0.28; I0 0.4; I00 1; }");
+            granularViscosityModel::New(dictionary(is)); },
+        {"'I00'", "did you mean 'I0'"});
+    expectFatal("a misspelt muICoeffs is named",
+        [](){ IStringStream is("granularViscosityModel muI; d 1e-3;"
+            " rhoP 2500; etaMax 10;"
+            " muICoefs { muS 0.4; deltaMu 0.28; I0 0.4; }");
+            granularViscosityModel::New(dictionary(is)); },
+        {"muICoefs", "did you mean 'muICoeffs'"});
+    {
+        const wordList k(granularViscosityModel::New(granularDict("muI"))
+            ->keywords());
+        check("keywords(): the library's top-level names and muICoeffs",
+            k.found("etaMin") && k.found("muICoeffs") && k.found("d")
+         && !k.found("muS"), "wrong list");
+        check("nearest(): etaMn -> etaMin, wallFricton -> wallFriction",
+            checkedEntries::nearest("etaMn", k) == "etaMin"
+         && checkedEntries::nearest("wallFricton",
+                wordList({"phib", "wallFriction"})) == "wallFriction"
+         && checkedEntries::nearest("zzzzzz", k).empty(),
+            "wrong suggestion");
+    }
 
     return summary();
 }
