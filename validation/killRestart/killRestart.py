@@ -13,7 +13,8 @@ the kill lands before the first write (only 0/ exists) nothing is cut.  The case
 the directory was incomplete, keep that directory as <time>.incomplete, and
 give the steady Q of the uninterrupted run within 1e-6 (relative).
 
-usage: killRestart.py [-n N] [-seed S] [-keep]
+usage: killRestart.py [-n N] [-seed S] [-writePrecision P] [-keep]
+  (-writePrecision: digits of the written fields, default 17)
 """
 import os, random, shutil, signal, subprocess, sys, tempfile, time
 
@@ -23,6 +24,7 @@ args = sys.argv[1:]
 N = int(args[args.index("-n") + 1]) if "-n" in args else 10
 seed = int(args[args.index("-seed") + 1]) if "-seed" in args else 13
 keep = "-keep" in args
+prec = int(args[args.index("-writePrecision") + 1]) if "-writePrecision" in args else 17
 rng = random.Random(seed)
 work = tempfile.mkdtemp(prefix="gdf-killRestart.")
 
@@ -61,7 +63,7 @@ shutil.copytree(os.path.join(base, "0.orig"), os.path.join(base, "0"))
 cd = os.path.join(base, "system", "controlDict")
 s = open(cd).read()
 s = s.replace("writeInterval 0.1;", "writeInterval 0.02;")
-s = s.replace("writePrecision 8;", "writePrecision 17;")
+s = s.replace("writePrecision 8;", "writePrecision %d;" % prec)
 open(cd, "w").write(s)
 assert sh("blockMesh && setFields", base, "log.mesh") == 0, "mesh failed"
 
@@ -71,7 +73,8 @@ t0 = time.time()
 assert sh("granularDarcyFoam", ref, "log.granularDarcyFoam") == 0, "reference run failed"
 tRef = time.time() - t0
 Qref = steadyQ(ref)
-print(f"uninterrupted run: Q = {Qref:.12g} kg/s per metre, {tRef:.1f} s wall")
+print(f"uninterrupted run: Q = {Qref:.12g} kg/s per metre, {tRef:.1f} s wall,"
+      f" fields written with {prec} digits")
 sys.stdout.flush()
 
 ok = True

@@ -9,8 +9,9 @@
 // deleted) and the run restarts from the newest complete one, saying so.
 //
 // Complete means: every file of the previous written time directory (or,
-// when the previous one is the initial directory, U, p_rgh, alpha.grains
-// and uniform/time) is present, and every file ends with OpenFOAM's
+// when the previous one is the initial directory, the fields read on a
+// restart: U, p_rgh, alpha.grains, phi, pf with a gasModel, and
+// uniform/time) is present, and every file ends with OpenFOAM's
 // closing divider line "// ****...**** //".  The check runs before createTime because Time
 // fixes the start time, its index and the write schedule when it is
 // constructed; renaming first lets Time start from the right directory.
@@ -23,7 +24,12 @@
     (
         args.rootPath()/args.globalCaseName()/"system"/"controlDict"
     );
+    const fileName gasPropertiesPath
+    (
+        args.rootPath()/args.globalCaseName()/"constant"/"gasProperties"
+    );
     word startFrom("startTime");
+    word gasModelName("none");
     {
         const bool throwing = FatalIOError.throwExceptions();
         const bool throwing2 = FatalError.throwExceptions();
@@ -35,10 +41,16 @@
                 const dictionary cd(cis);
                 startFrom = cd.getOrDefault<word>("startFrom", "startTime");
             }
+            IFstream gis(gasPropertiesPath);
+            if (gis.good())
+            {
+                const dictionary gd(gis);
+                gasModelName = gd.getOrDefault<word>("gasModel", "none");
+            }
         }
         catch (const Foam::error&)
         {
-            // Let Time report a broken controlDict
+            // Let Time and createFields report broken dictionaries
         }
         FatalIOError.throwExceptions(throwing);
         FatalError.throwExceptions(throwing2);
@@ -113,10 +125,15 @@
             }
             else
             {
+                // The first written time: the fields the solver reads on a
+                // restart (phi is read if present, otherwise rebuilt from
+                // U, which changes the result at 1e-5)
                 required = fileNameList
                 ({
-                    "U", "p_rgh", "alpha.grains", fileName("uniform")/"time"
+                    "U", "p_rgh", "alpha.grains", "phi",
+                    fileName("uniform")/"time"
                 });
+                if (gasModelName != "none") { required.append("pf"); }
             }
             DynamicList<fileName> missing, cut;
             for (const fileName& f : required)
