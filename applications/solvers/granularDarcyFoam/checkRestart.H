@@ -12,9 +12,13 @@
 // when the previous one is the initial directory, the fields read on a
 // restart: U, p_rgh, alpha.grains, phi, pf with a gasModel, and
 // uniform/time) is present, and every file ends with OpenFOAM's
-// closing divider line "// ****...**** //".  The check runs before createTime because Time
-// fixes the start time, its index and the write schedule when it is
-// constructed; renaming first lets Time start from the right directory.
+// closing divider line "// ****...**** //".  The check runs before
+// createTime because Time fixes the start time, its index and the write
+// schedule when it is constructed (a later setTime would leave the write
+// schedule counted from the incomplete time); renaming first lets Time
+// start from the right directory.  A file that only some time directories
+// hold (a function object writing every other write) would be taken for a
+// missing one: the run then restarts one write earlier, nothing is lost.
 // In parallel each rank checks its processor directory and all ranks fall
 // back to the same time.
 // ---------------------------------------------------------------------------
