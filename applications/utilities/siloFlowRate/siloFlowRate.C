@@ -64,14 +64,23 @@ using namespace Foam;
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 // One option value as a finite number, or a fatal error naming the option
-scalar parseValue(const word& opt, const std::string& s)
+scalar parseValue
+(
+    const word& opt,
+    const std::string& s,
+    const std::string& whole = std::string()
+)
 {
     scalar v = 0;
     if (!readScalar(s, v) || !std::isfinite(v))
     {
         FatalErrorInFunction
-            << "Option -" << opt << ": '" << s.c_str()
-            << "' is not a finite number" << exit(FatalError);
+            << "Option -" << opt << ": '" << s.c_str() << "'";
+        if (whole.size() && whole != s)
+        {
+            FatalError << " (in '" << whole.c_str() << "')";
+        }
+        FatalError << " is not a finite number" << exit(FatalError);
     }
     return v;
 }
@@ -90,7 +99,7 @@ scalarList parseList(const word& opt, const std::string& s)
     std::string item;
     while (is >> item)
     {
-        l.append(parseValue(opt, item));
+        l.append(parseValue(opt, item, s));
     }
     if (l.empty())
     {
