@@ -181,6 +181,7 @@
             Pout<< "--> Restart: time directory " << dir.name()
                 << " is incomplete";
             if (why[ti].size()) { Pout<< " (" << why[ti].c_str() << ")"; }
+            else { Pout<< " (on another processor)"; }
             Pout<< ", probably written when the run was killed; it is kept"
                 << " as " << kept.name() << " and the run restarts from "
                 << Time::timeName(useTime) << ", the last complete time"
