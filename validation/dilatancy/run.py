@@ -13,6 +13,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   none   : the same row 1 points without dilatancy (today's continuum)
   rows   : rows 2-5 at 12 L/min (boxes also at their tutorial 2 L/min),
            default tutorial meshes, and row 1 in 3D
+  gas    : row 1 at 24 L/min without the pore-gas source, and with tau 3 ms
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
 
 JOBS runs at a time (default 2); ONLY=name,name picks runs.  Writes results.csv; post.py tabulates
@@ -53,6 +54,9 @@ def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
              ("system/controlDict", r"d\s+538e-6;", f"d {d};"),
              ("system/controlDict", r"Qair\s+[0-9.e-]+;",
               f"Qair {q if top_bc == 'inject' else 0};")]
+    if maxCo:
+        edits += [("system/controlDict", r"^maxCo\s+[0-9.]+;", f"maxCo {maxCo};"),
+                  ("system/controlDict", r"^maxAlphaCo\s+[0-9.]+;", f"maxAlphaCo {maxCo};")]
     if top_bc == "inject":
         edits.append(("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;",
                       f"Qair constant {q};"))
@@ -78,7 +82,7 @@ def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
                       "        patches (orifice); alpha alpha.grains; alphaPhi alphaPhi0.grains;\n"
                       f"        rho 1; scale {m.group(1) if m else 1}; log false;\n"
                       "        writeControl timeStep; writeInterval 1;\n    }"))
-    info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc,
+    info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc, maxCo=maxCo or "",
                 dilatancy="PailhaPouliquen" if dil else "none",
                 coeffs=" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
     return run_tutorial(os.path.join(tuts, src), os.path.join(runs, name),
@@ -95,6 +99,10 @@ if "calib" in want:
                          coeffs=dict(K=K), endTime=0.16))
     jobs.append(dict(name="calib-K7-tau2e-3", row="row1", qlpm=0, top_bc="open",
                      coeffs=dict(K=7, dilatationRelaxationTime=2e-3), endTime=0.16))
+    jobs.append(dict(name="calib-K4-tau2e-3", row="row1", qlpm=0, top_bc="open",
+                     coeffs=dict(K=4, dilatationRelaxationTime=2e-3), endTime=0.16))
+    jobs.append(dict(name="calib-K7-maxCo0.1", row="row1", qlpm=0, top_bc="open",
+                     coeffs=dict(K=7), endTime=0.16, maxCo=0.1))
 if "row1" in want or "none" in want:
     pts = [("open", 0, None, "open"), ("closed", 0, None, "inject"),
            ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
@@ -112,6 +120,13 @@ if "rows" in want:
         jobs.append(dict(name=f"{r}-q12", row=r, qlpm=12))
     for r in ("row4", "row5"):
         jobs.append(dict(name=f"{r}-q2", row=r, qlpm=2))
+if "gas" in want:
+    # the noisy high-gas-flux runs: the pore-gas source of the dilation off,
+    # and a longer lag of the imposed dilation
+    jobs.append(dict(name="gas-q24-noPoreSource", row="row1", qlpm=24,
+                     coeffs=dict(poreGasSource="no")))
+    jobs.append(dict(name="gas-q24-tau3e-3", row="row1", qlpm=24,
+                     coeffs=dict(dilatationRelaxationTime=3e-3)))
 if "sens" in want:
     for k, v in (("phiMin", 0.25), ("phiMin", 0.35), ("b", 0.2), ("b", 0.5),
                  ("dilatationRelaxationTime", 5e-4),
@@ -124,7 +139,7 @@ if only:
 os.makedirs(runs, exist_ok=True)
 with ThreadPoolExecutor(max_workers=int(os.environ.get("JOBS", "2"))) as ex:
     results = list(ex.map(lambda j: run(**j), jobs))
-keys = ["name", "row", "d", "Qair_lpm", "top", "dilatancy", "coeffs", "rc",
+keys = ["name", "row", "d", "Qair_lpm", "top", "maxCo", "dilatancy", "coeffs", "rc",
         "found", "Q", "QHalvesDiff", "QModel", "Q0Model", "QModelDiff",
         "cells", "steps", "cpu", "wall"]
 merge_csv(os.path.join(here, "results.csv"), results, keys)

@@ -50,7 +50,7 @@ if (gasCoupled)
         (
             fvm::laplacian(fvc::interpolate(Kpf, "interpolate(Kpf)"), pf)
         );
-        if (dilatant)
+        if (dilatant && dilatancy->poreGasSource())
         {
             // div(K grad pf) = div(u_p): dilating grains draw gas in
             pfEqn -= dilatationPtr()();

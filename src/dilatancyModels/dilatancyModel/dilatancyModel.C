@@ -40,7 +40,8 @@ Foam::dilatancyModel::dilatancyModel
 :
     coeffs_(dict.optionalSubDict(type + "Coeffs")),
     phib_(phib),
-    relaxationTime_(0)
+    relaxationTime_(0),
+    poreGasSource_(true)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
     // the coefficients then come from their defaults
@@ -52,6 +53,7 @@ Foam::dilatancyModel::dilatancyModel
     relaxationTime_ = checkedEntries::getOrDefault(coeffs_,
         "dilatationRelaxationTime", dimTime, 1e-3,
         checkedEntries::nonNegative()).value();
+    poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
 }
 
 

@@ -106,6 +106,9 @@ protected:
         //- Time constant of the lag of the imposed dilation [s]
         scalar relaxationTime_;
 
+        //- Is the dilation the source of the pore-pressure equation?
+        bool poreGasSource_;
+
 
 public:
 
@@ -170,6 +173,10 @@ public:
             //- Time constant of the lag with which the solver imposes the
             //  dilation rate (dilatationRelaxationTime, default 1e-3 s)
             scalar relaxationTime() const { return relaxationTime_; }
+
+            //- Does the dilation draw gas in (div(K grad p_f) = div(u_p))?
+            //  (poreGasSource, default yes; no only to study its effect)
+            bool poreGasSource() const { return poreGasSource_; }
 
             //- Floor of the packing fraction
             virtual scalar phiMin() const = 0;
