@@ -67,7 +67,12 @@ Foam::dilatancyModels::PailhaPouliquen::PailhaPouliquen
         checkedEntries::getOrDefault(coeffs_, "tanPsiMax", dimless, 0.4,
             {0, 1, true, false}).value()
     )
-{}
+{
+    if (dict.found(typeName + "Coeffs"))
+    {
+        checkedEntries::checkKeywords(coeffs_, coeffNames());
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

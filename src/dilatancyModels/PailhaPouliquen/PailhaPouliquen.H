@@ -137,6 +137,15 @@ public:
     // Member Functions
 
         virtual bool active() const { return true; }
+        virtual wordList coeffNames() const
+        {
+            wordList names(dilatancyModel::coeffNames());
+            names.append
+            (
+                wordList({"K", "b", "phiMin", "phiMax", "tanPsiMax"})
+            );
+            return names;
+        }
         virtual scalar phiMin() const { return phiMin_; }
         virtual scalar phiMax() const { return phiMax_; }
         scalar K() const { return K_; }

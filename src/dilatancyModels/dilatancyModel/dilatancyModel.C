@@ -38,7 +38,7 @@ Foam::dilatancyModel::dilatancyModel
     const scalar phib
 )
 :
-    coeffs_(dict.optionalSubDict(type + "Coeffs")),
+    coeffs_(checkedEntries::coeffsDict(dict, type + "Coeffs")),
     phib_(phib),
     relaxationTime_(0),
     poreGasSource_(true)
@@ -54,6 +54,7 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 1e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
+
 }
 
 

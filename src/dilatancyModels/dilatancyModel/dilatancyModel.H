@@ -245,6 +245,12 @@ public:
             ) const;
 
 
+        //- Names of the coefficients the model reads from <type>Coeffs
+        virtual wordList coeffNames() const
+        {
+            return wordList({"dilatationRelaxationTime", "poreGasSource"});
+        }
+
         //- Print the model and its coefficients
         virtual void writeData(Ostream& os) const = 0;
 };

@@ -137,6 +137,15 @@ int main()
             " PailhaPouliquenCoeffs { dilatationRelaxationTime -1; }"), phib); },
         {"'dilatationRelaxationTime'"});
 
+    expectFatal("misspelt coefficient names the nearest valid one",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { KK 4; }"), phib); },
+        {"KK", "'K'"});
+    expectFatal("misspelt Coeffs sub-dictionary is not ignored",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoefs { K 4; }"), phib); },
+        {"PailhaPouliquenCoefs", "PailhaPouliquenCoeffs"});
+
     return summary();
 }
 
