@@ -1,9 +1,41 @@
 // Start-up statement of the size of the Darcy and Forchheimer terms, N_v and
-// N_i of Eq. (22), from the analytical model when gasProperties has an
-// 'analytical' sub-dictionary (siloFlowModel keywords and Qair [m3/s])
-if (gasProperties.found("analytical"))
+// N_i of Eq. (22), from the analytical model when gasProperties (or else the
+// orificeMassFlow function object in controlDict) has an 'analytical'
+// sub-dictionary (siloFlowModel keywords and Qair [m3/s]), and a check that
+// the model's orifice area S0 is the mesh's: the summed area of the orifice
+// patches times 'scale' (whole silo / mesh; from 'analytical', else from the
+// function object, else 1).  The orifice patches are those where pf is fixed
+// (gas coupled), else the function object's 'patches', else 'orifice'.
+const dictionary* orificeFoDictPtr = nullptr;
+if (runTime.controlDict().found("functions"))
 {
-    dictionary adict(gasProperties.subDict("analytical"));
+    for (const entry& e : runTime.controlDict().subDict("functions"))
+    {
+        if
+        (
+            e.isDict()
+         && e.dict().getOrDefault<word>("type", word::null)
+         == "orificeMassFlow"
+        )
+        {
+            orificeFoDictPtr = &e.dict();
+            break;
+        }
+    }
+}
+if
+(
+    gasProperties.found("analytical")
+ || (orificeFoDictPtr && orificeFoDictPtr->found("analytical"))
+)
+{
+    const bool fromGas = gasProperties.found("analytical");
+    dictionary adict
+    (
+        fromGas
+      ? gasProperties.subDict("analytical")
+      : orificeFoDictPtr->subDict("analytical")
+    );
     if (!adict.found("d")) { adict.add("d", rheology->d().value()); }
     if (!adict.found("phib")) { adict.add("phib", phib.value()); }
     if (!adict.found("rhoP")) { adict.add("rhoP", rheology->rhoP().value()); }
@@ -32,6 +64,62 @@ if (gasProperties.found("analytical"))
         Info<< "    Note: the Forchheimer term changes Q by "
             << 100*mag(r.QDarcy - r.Q)/r.Q << " %: consider gasModel"
             << " Forchheimer" << nl;
+    }
+
+    // Orifice area of the model against the mesh's
+    scalar scale = 1;
+    if (adict.found("scale"))
+    {
+        scale = adict.get<scalar>("scale");
+    }
+    else if (orificeFoDictPtr && orificeFoDictPtr->found("scale"))
+    {
+        scale = orificeFoDictPtr->get<scalar>("scale");
+    }
+    labelHashSet orificePatches;
+    if (gasCoupled)
+    {
+        forAll(pf.boundaryField(), patchi)
+        {
+            if (pf.boundaryField()[patchi].fixesValue())
+            {
+                orificePatches.insert(patchi);
+            }
+        }
+    }
+    else
+    {
+        wordRes names(1, wordRe("orifice"));
+        if (orificeFoDictPtr && orificeFoDictPtr->found("patches"))
+        {
+            names = orificeFoDictPtr->get<wordRes>("patches");
+        }
+        orificePatches = mesh.boundaryMesh().patchSet(names, false);
+    }
+    scalar Smesh = 0;
+    wordList patchNames;
+    for (const label patchi : orificePatches.sortedToc())
+    {
+        Smesh += gSum(mesh.magSf().boundaryField()[patchi]);
+        patchNames.append(mesh.boundaryMesh()[patchi].name());
+    }
+    Smesh *= scale;
+    const scalar S0 = model.S0();
+    Info<< "    Orifice area: model S0 " << S0 << " m2 ("
+        << (fromGas ? "gasProperties" : "controlDict orificeMassFlow")
+        << " analytical), mesh " << Smesh << " m2 (patches "
+        << flatOutput(patchNames) << " x scale " << scale << "), "
+        << 100*(Smesh - S0)/max(S0, VSMALL) << " %" << nl;
+    if (mag(Smesh - S0) > 0.01*S0)
+    {
+        WarningInFunction
+            << "Orifice area of the analytical model S0 = " << S0
+            << " m2 differs from the mesh's orifice area "
+            << Smesh << " m2 (patches " << flatOutput(patchNames)
+            << ", x scale " << scale << ") by "
+            << 100*(Smesh - S0)/max(S0, VSMALL) << " %, more than 1 %:"
+            << nl << "    the model's geometry (D, W, silo) or 'scale' is"
+            << " not this mesh's; Q_model is not for this silo" << endl;
     }
     Info<< endl;
 }

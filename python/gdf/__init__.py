@@ -1,0 +1,8 @@
+"""gdf: the Python tooling of granularDarcyFoam (on PYTHONPATH from
+etc/bashrc).
+
+    gdf.mesh      parametric silo meshes (bin/siloMesh)
+    gdf.siloCase  a complete case from one command (bin/siloCase)
+    gdf.records   readers of the orificeMassFlow records in postProcessing/
+    gdf.testing   the PASS/FAIL protocol of the tests
+"""

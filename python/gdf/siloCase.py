@@ -1,0 +1,356 @@
+"""gdf.siloCase: a complete, runnable granularDarcyFoam case for any silo
+that gdf.mesh (siloMesh) can build, in one command (bin/siloCase).
+
+Every value a dictionary needs (geometry, material, gas, and the derived
+ones: etaMax, etaMin, scale, probe line, orifice zone, fill height, the
+'analytical' block of Eq. 23 with the nearest Table I preset) is written to
+ONE file, system/siloParameters, which every dictionary of the case
+#includes.  The dictionaries themselves are copied from the one template
+tree etc/siloCase/ of the project.
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+from . import mesh
+
+TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+TEMPLATE = os.path.join(TOP, "etc", "siloCase")
+
+WEDGE_DEG = 5.0          # gdf.mesh makes 5-degree wedges (-dim axi)
+G = 9.81
+
+USAGE = """\
+Usage: siloCase [OPTIONS]      (writes into -case DIR, default .)
+
+A complete granularDarcyFoam case: mesh (siloMesh), 0/, constant/, system/,
+the fill (setFields) and the orifice zone (topoSet).  Every value is in
+system/siloParameters, which every dictionary #includes.  Then run
+`granularDarcyFoam -case DIR`.
+
+Geometry and mesh: siloMesh's options, in mm
+  -shape -L -T -H -orifice -type -D -W -zo -dx -refine -ratio -mesher
+  -tet -frontAndBack -noCheck           (see siloMesh -help)
+Model variant
+  -variant 3D|axi|2D|quasi2D   full 3D, 5-degree wedge, planar slice, or
+                        planar slice with the Eq. 14 wall friction [3D]
+  -thickness <mm>       2D/quasi2D slice thickness [= T]; 2D/quasi2D: -T is
+                        the thickness of the real box (default = thickness)
+Material and gas, SI units
+  -d <m>                grain diameter                       [538e-6]
+  -rhoP <kg/m3>         grain density                        [2500]
+  -phib <->             bulk volume fraction                 [0.6]
+  -Qair <m3/s>          air injected at the top, whole silo  [0]
+  -gasModel none|Darcy|Forchheimer                           [Forchheimer]
+  -etaMax <Pa s>        viscosity cap [100 rho_b sqrt(g L^3), rounded]
+  -muW <->              wall friction (quasi2D, -frontAndBack walls) [0.1]
+  -dilatancy <name>     dilatancyModel in granularProperties [none]
+  -silo <preset>        Table I preset of the analytical block [nearest]
+Run control
+  -fill <mm>            fill height                          [0.8 H]
+  -endTime <s>          [0.2]       -writeInterval <s>   [endTime/4]
+  -case <dir>           case directory (created)             [.]
+  -help                 this text
+
+Example (cylinder L 80 mm, lateral disk D 15 mm at 30 mm, 12 L/min):
+  siloCase -case mySilo -L 80 -H 150 -orifice lateral -type disk -D 15 \\
+      -zo 30 -Qair 2e-4
+"""
+
+# siloMesh options that siloCase passes on (value options, flags)
+MESH_OPTS = ("shape", "L", "T", "H", "orifice", "type", "D", "W", "zo", "dx",
+             "refine", "ratio", "mesher")
+MESH_FLAGS = ("tet", "frontAndBack", "noCheck")
+CASE_OPTS = {  # name: (type, default)
+    "variant": (str, "3D"), "thickness": (float, None),
+    "d": (float, 538e-6), "rhoP": (float, 2500.0), "phib": (float, 0.6),
+    "Qair": (float, 0.0), "gasModel": (str, "Forchheimer"),
+    "muW": (float, 0.1), "dilatancy": (str, "none"), "silo": (str, None),
+    "fill": (float, None), "endTime": (float, 0.2),
+    "writeInterval": (float, None), "case": (str, "."),
+    "rhoF": (float, 1.2), "etaF": (float, 1.8e-5), "etaMax": (float, None),
+}
+VARIANTS = {"3D": "3", "axi": "axi", "2D": "2", "quasi2D": "2"}
+GAS_MODELS = ("none", "Darcy", "Forchheimer")
+PRESETS = ("cylinderBottomDisk", "cylinderLateralDisk", "cylinderLateralSlot",
+           "boxBottomSlot", "boxLateralSlot")
+
+
+class CaseError(Exception):
+    pass
+
+
+def parse_args(argv):
+    """Split argv into siloMesh's arguments and siloCase's own options."""
+    c = {k: v[1] for k, v in CASE_OPTS.items()}
+    meshargs = []
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        if a in ("-help", "--help", "-h"):
+            sys.stdout.write(USAGE)
+            sys.exit(0)
+        key = a.lstrip("-")
+        if not a.startswith("-"):
+            raise CaseError("unexpected argument '%s' (see -help)" % a)
+        if key in MESH_FLAGS:
+            meshargs.append(a)
+            i += 1
+            continue
+        if key not in MESH_OPTS and key not in CASE_OPTS:
+            raise CaseError("unknown option '%s' (see -help)" % a)
+        if i + 1 >= len(argv):
+            raise CaseError("option '%s' needs a value" % a)
+        v = argv[i + 1]
+        if key in MESH_OPTS:
+            meshargs += [a, v]
+        else:
+            try:
+                c[key] = CASE_OPTS[key][0](v)
+            except ValueError:
+                raise CaseError("option '%s': '%s' is not a number" % (a, v))
+        i += 2
+    return c, meshargs
+
+
+def nearest_preset(p):
+    """The Table I row whose orifice (bottom/lateral, disk/slot) matches;
+    the silo shape breaks the tie (a cylinder with a bottom slot takes the
+    bottom-slot row, a box with a disk the cylinder's disk row)."""
+    lateral = p["orifice"] == "lateral"
+    if p["type"] == "disk":
+        return "cylinderLateralDisk" if lateral else "cylinderBottomDisk"
+    if lateral:
+        return "cylinderLateralSlot" if p["shape"] == "cylinder" \
+            else "boxLateralSlot"
+    return "boxBottomSlot"
+
+
+def derive(c, meshargs):
+    """All parameters of the case (SI units) from the command line: the
+    siloMesh parameter dict p (mm) and the siloParameters entries."""
+    if c["variant"] not in VARIANTS:
+        raise CaseError("-variant '%s' unknown; valid: %s"
+                        % (c["variant"], " | ".join(VARIANTS)))
+    if c["gasModel"] not in GAS_MODELS:
+        raise CaseError("-gasModel '%s' unknown; valid: %s"
+                        % (c["gasModel"], " | ".join(GAS_MODELS)))
+    if c["silo"] is not None and c["silo"] not in PRESETS:
+        raise CaseError("-silo '%s' unknown; valid: %s"
+                        % (c["silo"], " | ".join(PRESETS)))
+    for k in ("d", "rhoP", "endTime", "rhoF", "etaF", "etaMax"):
+        if c[k] is not None and not c[k] > 0:
+            raise CaseError("-%s %g: must be > 0" % (k, c[k]))
+    if not 0 < c["phib"] < 1:
+        raise CaseError("-phib %g: valid range (0, 1)" % c["phib"])
+    if c["Qair"] < 0:
+        raise CaseError("-Qair %g: must be >= 0" % c["Qair"])
+    if c["muW"] < 0:
+        raise CaseError("-muW %g: must be >= 0" % c["muW"])
+    variant = c["variant"]
+    planar = VARIANTS[variant] == "2"
+    margs = list(meshargs)
+    Tbox = None
+    if planar:
+        # the real box thickness T and the slice thickness
+        if "-T" in margs:
+            k = margs.index("-T")
+            Tbox = float(margs[k + 1])
+            del margs[k:k + 2]
+        th = c["thickness"] if c["thickness"] is not None else Tbox
+        if th is not None:
+            margs += ["-thickness", "%.10g" % th]
+    elif c["thickness"] is not None:
+        raise CaseError("-thickness is for -variant 2D or quasi2D")
+    margs += ["-dim", VARIANTS[variant]]
+    try:
+        p = mesh.validate(mesh.parse_args(margs))
+    except mesh.ParamError as err:
+        raise CaseError(str(err))
+    if planar:
+        p["Tbox"] = Tbox if Tbox is not None else p["T"]
+    mm = 1e-3
+    L, H, D = p["L"] * mm, p["H"] * mm, p["D"] * mm
+    # whole silo / mesh
+    if variant == "axi":
+        scale = 360.0 / WEDGE_DEG
+        W = D
+    elif planar:
+        scale = p["Tbox"] / p["T"]
+        W = p["Tbox"] * mm
+    else:
+        scale = 1.0
+        W = p["W"] * mm
+    rhob = c["phib"] * c["rhoP"]
+    d = c["d"]
+    fill = (c["fill"] if c["fill"] is not None else 0.8 * p["H"]) * mm
+    if not 0 < fill <= H:
+        raise CaseError("-fill %g: valid range (0, H = %g] mm"
+                        % (fill / mm, p["H"]))
+    wi = c["writeInterval"] if c["writeInterval"] is not None \
+        else c["endTime"] / 4
+    if p["orifice"] == "bottom":
+        centre = (0.0, 0.0, 0.0)
+    else:
+        centre = (L / 2, 0.0, (p["zo"] + p["D"] / 2) * mm)
+    if variant == "axi":
+        probe = ((2e-4, 0, 0), (2e-4, 0, H), int(round(p["H"])) + 1)
+    else:
+        probe = ((0, 0, 5e-4), (0, 0, H - 5e-4), int(round(p["H"])))
+    silo = c["silo"] or nearest_preset(p)
+    analytical = [("silo", silo), ("L", L), ("D", D)]
+    if p["type"] == "slot" or planar:
+        analytical.append(("W", W))
+    analytical += [("d", d), ("phib", c["phib"]), ("rhoP", c["rhoP"]),
+                   ("rhoF", c["rhoF"]), ("etaF", c["etaF"]),
+                   ("Qair", c["Qair"]), ("scale", scale)]
+    par = {
+        "variant": variant, "shape": p["shape"], "orificePosition":
+        p["orifice"], "orificeShape": p["type"], "L": L, "H": H, "D": D,
+        "W": W, "d": d, "rhoP": c["rhoP"], "phib": c["phib"],
+        "rhoF": c["rhoF"], "etaF": c["etaF"], "Qair": c["Qair"],
+        "gasModel": c["gasModel"], "muW": c["muW"],
+        "dilatancyModel": c["dilatancy"],
+        "etaMax": c["etaMax"] if c["etaMax"] is not None
+        else float(round(100 * rhob * math.sqrt(G * L ** 3))),
+        "etaMin": float("%.1g" % (rhob * d * math.sqrt(G * d))),
+        "scale": scale, "fill": fill, "endTime": c["endTime"],
+        "writeInterval": wi, "orificeCentre": centre,
+        "orificeRadius": D / 2, "probeStart": probe[0], "probeEnd": probe[1],
+        "probePoints": probe[2], "analytical": analytical,
+    }
+    if p["shape"] == "box":
+        par["T"] = (p["Tbox"] if planar else p["T"]) * mm
+    if p["orifice"] == "lateral":
+        par["zo"] = p["zo"] * mm
+    if planar:
+        par["thickness"] = p["T"] * mm
+    if variant == "quasi2D":
+        par["wallFrictionGap"] = par["T"]
+    return p, margs, par
+
+
+def fmt(v):
+    if isinstance(v, str):
+        return v
+    if isinstance(v, tuple):
+        return "(" + " ".join(fmt(x) for x in v) + ")"
+    if isinstance(v, int):
+        return "%d" % v
+    return "%.10g" % v
+
+
+COMMENTS = {
+    "L": "silo width: cylinder diameter or box width (x) [m]",
+    "T": "box thickness (y) [m]", "H": "silo height [m]",
+    "D": "orifice diameter, slot length (bottom) or height (lateral) [m]",
+    "W": "orifice width (slot; disk: D; 2D: T) [m]",
+    "zo": "lateral orifice bottom edge above the floor [m]",
+    "thickness": "2D slice thickness [m]",
+    "Qair": "air injected at the top, whole silo [m3/s]",
+    "etaMax": "100 rho_b sqrt(g L^3), rho_b = phib rhoP [Pa s]",
+    "etaMin": "rho_b d sqrt(g d), one significant digit [Pa s]",
+    "scale": "whole silo / mesh: 360/%g (axi), T/thickness (2D), 1 (3D)"
+    % WEDGE_DEG,
+    "fill": "fill height [m]",
+    "orificeCentre": "orifice centre [m]",
+    "orificeRadius": "orificeZone sphere radius D/2 [m]",
+    "probeStart": "axis probe line (axi: just off the axis) [m]",
+    "wallFrictionGap": "quasi2D: gap of the Eq. 14 wall friction = T [m]",
+    "dilatancyModel": "none | PailhaPouliquen",
+}
+
+
+def parameters_text(par, cmdline):
+    out = ["FoamFile { version 2.0; format ascii; class dictionary; "
+           "object siloParameters; }",
+           "// Written by siloCase; every dictionary of the case #includes "
+           "this file.",
+           "// Derived values (etaMax, scale, probes, zone, analytical) "
+           "follow from the",
+           "// others: change a silo by running siloCase again, e.g.",
+           "//   siloCase " + cmdline, ""]
+    for k, v in par.items():
+        if k == "analytical":
+            continue
+        c = COMMENTS.get(k)
+        line = "%-16s %s;" % (k, fmt(v))
+        out.append(line + ("  // " + c if c else ""))
+    out += ["", "// Eq. 23 for this silo: the geometry above with the fitted "
+            "parameters of", "// the nearest Table I preset (siloFlowModel); "
+            "read by the solver (gasProperties)", "// and by orificeMassFlow "
+            "(controlDict)", "analytical", "{"]
+    for k, v in par["analytical"]:
+        out.append("    %-8s %s;" % (k, fmt(v)))
+    out += ["}", ""]
+    return "\n".join(out)
+
+
+def run(cmd, log, case):
+    with open(os.path.join(case, log), "w") as f:
+        r = subprocess.run(cmd, cwd=case, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise CaseError("%s failed, see %s/%s" % (cmd[0], case, log))
+
+
+def write_case(case, par, cmdline):
+    """Copy the template tree and write system/siloParameters."""
+    for d in ("0", "0.orig"):
+        shutil.rmtree(os.path.join(case, d), ignore_errors=True)
+    for root, _, files in os.walk(TEMPLATE):
+        rel = os.path.relpath(root, TEMPLATE)
+        dest = os.path.join(case, "0.orig" if rel == "0" else rel)
+        os.makedirs(dest, exist_ok=True)
+        for f in files:
+            if f == "poreGasDiagnostics" and par["gasModel"] == "none":
+                continue
+            shutil.copyfile(os.path.join(root, f), os.path.join(dest, f))
+    stale = os.path.join(case, "system", "poreGasDiagnostics")
+    if par["gasModel"] == "none" and os.path.exists(stale):
+        os.remove(stale)
+    if par["variant"] == "quasi2D":
+        with open(os.path.join(case, "constant", "granularProperties"),
+                  "a") as f:
+            f.write("\n// Quasi-2D wall friction (Eq. 14): Coulomb friction "
+                    "muW p on the front and\n// back walls, W = T apart, "
+                    "averaged across the thickness.\n"
+                    "wallFriction { W $wallFrictionGap; muW $muW; }\n")
+    with open(os.path.join(case, "system", "siloParameters"), "w") as f:
+        f.write(parameters_text(par, cmdline))
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        c, meshargs = parse_args(argv)
+        p, margs, par = derive(c, meshargs)
+    except CaseError as err:
+        sys.stderr.write("siloCase: error: %s\n" % err)
+        return 2
+    case = os.path.abspath(c["case"])
+    os.makedirs(case, exist_ok=True)
+    cmdline = " ".join(argv)
+    print("siloCase: %s %s silo, %s %s orifice, variant %s -> %s"
+          % (p["shape"], "L %g H %g mm" % (p["L"], p["H"]), p["orifice"],
+             p["type"], par["variant"], case))
+    rc = mesh.main(margs + ["-case", case])
+    if rc:
+        return rc
+    try:
+        write_case(case, par, cmdline)
+        run(["setFields"], "log.siloCase.setFields", case)
+        run(["topoSet"], "log.siloCase.topoSet", case)
+    except CaseError as err:
+        sys.stderr.write("siloCase: error: %s\n" % err)
+        return 1
+    print("siloCase: etaMax %g Pa s, scale %g, analytical silo %s "
+          "(L %g D %g mm), Qair %g m3/s, gasModel %s, dilatancyModel %s"
+          % (par["etaMax"], par["scale"], dict(par["analytical"])["silo"],
+             par["L"] * 1e3, par["D"] * 1e3, par["Qair"], par["gasModel"],
+             par["dilatancyModel"]))
+    print("siloCase: wrote %s/system/siloParameters; run: "
+          "granularDarcyFoam -case %s" % (case, case))
+    return 0
