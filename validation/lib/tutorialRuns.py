@@ -1,22 +1,18 @@
 """Shared helpers of the validation scripts that run copies of the
-tutorials (row1Axi, row13D): edit a case file, run a tutorial's Allrun in a
-copy, read back what the solver, orificeMassFlow and checkMesh reported,
-and merge the rows into a results CSV."""
-import csv, os, re, shutil, subprocess, time
+tutorials (row1Axi, row13D): run a tutorial's Allrun in a copy with siloCase
+options that change the silo (e.g. -Qair 1e-4 -gasModel Darcy -d 4e-4: the
+tutorial's whole case comes from siloCase, so no file is edited), read back
+what the solver, orificeMassFlow and checkMesh reported, and merge the rows
+into a results CSV."""
+import csv, os, re, shutil, subprocess, sys, time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "..", "python"))
+from gdf import records  # noqa: E402
 
 
-def sub(path, pat, rep):
-    """Replace the first match of the regex pat (multi-line) in path; stop
-    if there is none, so that a tutorial edit never silently misses."""
-    s = open(path).read()
-    if not re.search(pat, s, flags=re.M):
-        raise RuntimeError(f"{pat} not in {path}")
-    open(path, "w").write(re.sub(pat, rep, s, count=1, flags=re.M))
-
-
-def run_tutorial(src, case, edits, allrun_args, info):
-    """Copy tutorial src to case, apply edits [(file, regex, replacement)],
-    run ./Allrun with allrun_args under /usr/bin/time, return info plus the
+def run_tutorial(src, case, silo_args, allrun_args, info):
+    """Copy tutorial src to case, run ./Allrun with allrun_args and the
+    siloCase options silo_args under /usr/bin/time, return info plus the
     results: rc, wall, orificeMassFlow's steady Q and model Q, steps, solver
     CPU, Re_p and inertial share at the orifice, cells, max
     non-orthogonality and peak memory."""
@@ -24,15 +20,13 @@ def run_tutorial(src, case, edits, allrun_args, info):
     shutil.copytree(src, case)
     subprocess.run(["./Allclean"], cwd=case, stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL)
-    for f, pat, rep in edits:
-        sub(os.path.join(case, f), pat, rep)
+    allrun_args = list(allrun_args) + [str(a) for a in silo_args]
     t0 = time.time()
     r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "./Allrun"] + allrun_args,
                        cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     res = dict(info, rc=r.returncode, wall=round(time.time() - t0, 1))
-    sf = os.path.join(case, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
-    if os.path.exists(sf):
-        kv = dict(l.split()[:2] for l in open(sf) if l.strip() and not l.startswith("#"))
+    kv = records.read_steady(case, numbers=False)
+    if kv is not None:
         for k in ("found", "Q", "QHalvesDiff", "QModel", "Q0Model", "QModelDiff"):
             res[k] = kv.get(k, "")
     log = os.path.join(case, "log.granularDarcyFoam")

@@ -54,7 +54,7 @@ for lab, n, cells, cpu, wall, rss, Q, err, steps, no in rows:
 QmD = rm.model("cylinderBottomDisk", 2e-4, darcy=True)["Q"]
 out.append(f"| analytical Eq. (23), Table I row 1 | - | - | - | < 0.01 | - | - | {1e3*Qm:.2f} | "
            f"{100*(Qm/Qref-1):+.1f} % |")
-out.append(f"| analytical Eq. (23), Darcy (`siloFlowRate -darcy`) | - | - | - | < 0.01 | - | - | {1e3*QmD:.2f} | "
+out.append(f"| analytical Eq. (23), Darcy (`validation/analytical/reference_model.py`, darcy=True) | - | - | - | < 0.01 | - | - | {1e3*QmD:.2f} | "
            f"{100*(QmD/Qref-1):+.1f} % |\n")
 
 plt.figure(figsize=(6, 4.2))

@@ -32,12 +32,10 @@ tuts = {"row1": os.path.join(top, "tutorials", "cylinderBottomDisk", "3D"),
 
 def run(name, row, qlpm, dx, refine, gas="Forchheimer", endTime=0.1, parallel=False):
     q = qlpm/6e4
-    edits = [("constant/gasProperties", r"^gasModel\s+\w+;", f"gasModel {gas};"),
-             ("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};"),
-             ("system/controlDict", r"Qair\s+2e-4;", f"Qair {q};")]
+    silo = ["-gasModel", gas, "-Qair", q]               # siloCase options
     args = ["-dx", str(dx)] + (["-refine", str(refine)] if refine else []) \
         + ["-endTime", str(endTime)] + (["-parallel"] if parallel else [])
-    return run_tutorial(tuts[row], os.path.join(runs, name), edits, args,
+    return run_tutorial(tuts[row], os.path.join(runs, name), silo, args,
                         dict(name=name, row=row, Qair_lpm=qlpm, dx=dx, refine=refine, gas=gas,
                              ranks=2 if parallel else 1))
 

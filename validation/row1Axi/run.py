@@ -20,12 +20,8 @@ runs = os.path.join(here, "runs")
 
 def run(name, d, qlpm, dx, gas="Forchheimer", endTime=0.12):
     q = qlpm/6e4
-    edits = [("constant/granularProperties", r"^d\s+[0-9.e-]+;", f"d {d};"),
-             ("constant/gasProperties", r"^gasModel\s+\w+;", f"gasModel {gas};"),
-             ("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;", f"Qair constant {q};"),
-             ("system/controlDict", r"d\s+538e-6;", f"d {d};"),
-             ("system/controlDict", r"Qair\s+2e-4;", f"Qair {q};")]
-    return run_tutorial(tut, os.path.join(runs, name), edits,
+    silo = ["-d", d, "-gasModel", gas, "-Qair", q]      # siloCase options
+    return run_tutorial(tut, os.path.join(runs, name), silo,
                         ["-dx", str(dx), "-endTime", str(endTime)],
                         dict(name=name, d=d, Qair_lpm=qlpm, dx=dx, gas=gas))
 

@@ -77,7 +77,7 @@ int main()
             "I(p=0) finite");
 
         // Barker et al. (2015) window for mu_s 0.4, mu_2 0.68, I0 0.4:
-        // 0.031 < I < 1.08 (physics-notes.md)
+        // 0.031 < I < 1.08 (docs/physics.md)
         const Pair<scalar> w = m->wellPosedWindow();
         close("muI: well-posed window lower end 0.031", w.first(), 0.031, 0.02);
         close("muI: well-posed window upper end 1.08", w.second(), 1.08, 0.02);

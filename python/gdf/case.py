@@ -1,0 +1,54 @@
+"""gdf.case: read a case's system/siloParameters (written by siloCase) and
+describe the silo in one line (plot titles, reports)."""
+import os
+import re
+
+
+def read_parameters(case):
+    """Top-level 'key value;' entries of system/siloParameters as a dict
+    (numbers as float; the 'analytical' block as a nested dict); None if
+    the case has no such file (a case not made by siloCase)."""
+    f = os.path.join(case, "system", "siloParameters")
+    if not os.path.exists(f):
+        return None
+    text = re.sub(r"//.*", "", open(f).read())
+    text = re.sub(r"FoamFile\s*\{[^}]*\}", "", text)
+    out = {}
+    for name, body in re.findall(r"(\w+)\s*\{([^}]*)\}", text):
+        out[name] = _entries(body)
+    text = re.sub(r"(\w+)\s*\{[^}]*\}", "", text)
+    out.update(_entries(text))
+    return out
+
+
+def _entries(text):
+    d = {}
+    for k, v in re.findall(r"(\w+)\s+([^;]+);", text):
+        v = v.strip()
+        try:
+            d[k] = float(v)
+        except ValueError:
+            d[k] = v
+    return d
+
+
+def describe(par):
+    """One line, e.g. 'cylinder L 60 mm, bottom disk D 10 mm, d 538 um,
+    Q_air 12 L/min, Forchheimer, axi'."""
+    if not par:
+        return ""
+    mm = lambda x: "%g" % round(1e3 * x, 3)  # noqa: E731
+    s = "%s L %s" % (par["shape"], mm(par["L"]))
+    if par["shape"] == "box" and "T" in par:
+        s += " x T %s" % mm(par["T"])
+    s += " mm, %s %s D %s" % (par["orificePosition"], par["orificeShape"],
+                              mm(par["D"]))
+    if par["orificeShape"] == "slot":
+        s += " x %s" % mm(par["W"])
+    s += " mm"
+    if par["orificePosition"] == "lateral":
+        s += " at zo %s mm" % mm(par["zo"])
+    s += ", d %g um, Q_air %g L/min, %s, %s" % (
+        round(1e6 * par["d"], 1), round(par["Qair"] * 6e4, 3),
+        par["gasModel"], par["variant"])
+    return s
