@@ -28,6 +28,8 @@ import subprocess
 import sys
 import time
 
+from . import polymesh
+
 USAGE = """\
 Usage: siloMesh [OPTIONS]     (run inside an OpenFOAM case, or use -case DIR)
 
@@ -1006,37 +1008,8 @@ def fix_boundary(case, p):
 
 def orifice_area(case):
     """Orifice patch area [m^2] from an ASCII polyMesh (None if binary)."""
-    pm = os.path.join(case, "constant", "polyMesh")
     try:
-        with open(os.path.join(pm, "boundary")) as f:
-            b = f.read()
-        m = re.search(r"orifice\s*\{[^}]*nFaces\s+(\d+);\s*startFace\s+(\d+)",
-                      b)
-        nf, sf = int(m.group(1)), int(m.group(2))
-        with open(os.path.join(pm, "points")) as f:
-            t = f.read()
-        if "format      binary" in t or "format binary" in t:
-            return None
-        t = t[t.index("FoamFile"):]
-        t = t[t.index("}") + 1:]
-        nums = re.findall(r"\(([^()]*)\)", t)
-        pts = [tuple(map(float, x.split())) for x in nums]
-        with open(os.path.join(pm, "faces")) as f:
-            t = f.read()
-        t = t[t.index("FoamFile"):]
-        t = t[t.index("}") + 1:]
-        fl = re.findall(r"\d+\(([\d ]+)\)", t)
-        area = 0.0
-        for fs in fl[sf:sf + nf]:
-            ids = list(map(int, fs.split()))
-            sx = sy = sz = 0.0
-            for a, c in zip(ids, ids[1:] + ids[:1]):
-                p0, p1 = pts[a], pts[c]
-                sx += p0[1] * p1[2] - p0[2] * p1[1]
-                sy += p0[2] * p1[0] - p0[0] * p1[2]
-                sz += p0[0] * p1[1] - p0[1] * p1[0]
-            area += 0.5 * math.sqrt(sx * sx + sy * sy + sz * sz)
-        return area
+        return polymesh.patch_area(case, "orifice")
     except Exception:
         return None
 

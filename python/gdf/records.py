@@ -37,7 +37,14 @@ def record_dir(case, name=NAME):
 def _file(case, fname, name):
     d = record_dir(case, name)
     f = os.path.join(d, fname) if d else None
-    return f if f and os.path.exists(f) else None
+    if f and os.path.exists(f):
+        return f
+    if name == NAME:
+        # runs made before the name was fixed (orificeMassFlow1, discharge)
+        old = sorted(glob.glob(os.path.join(case, "postProcessing", "*", "*",
+                                            fname)))
+        return old[0] if old else None
+    return None
 
 
 def has_steady(case, name=NAME):

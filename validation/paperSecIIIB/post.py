@@ -11,6 +11,8 @@ import matplotlib.pyplot as plt
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "tests", "lib"))
 from foamfields import read_internal  # noqa: E402
+sys.path.insert(0, os.path.join(here, "..", "..", "python"))
+from gdf import records  # noqa: E402
 import run as R  # noqa: E402
 
 rho, g, L, D, sgL3, thick = R.rho, R.g, R.L, R.D, R.sgL3, R.thick
@@ -18,20 +20,7 @@ Qscale = rho*sgL3            # kg/s per metre of thickness
 
 
 def steady(case):
-    f = os.path.join(case, "postProcessing", "discharge", "0", "steadyFlow.dat")
-    out = {}
-    if not os.path.exists(f):
-        return None
-    for line in open(f):
-        if line.startswith("#"):
-            continue
-        p = line.split()
-        if len(p) >= 2:
-            try:
-                out[p[0]] = float(p[1])
-            except ValueError:
-                out[p[0]] = p[1]
-    return out
+    return records.read_steady(case)
 
 
 def eq23(Qair_s, Q0_s, A, zeta=1.0):

@@ -128,7 +128,8 @@ if __name__ == "__main__":
         case, Qair = build(a.res, name, a.H, a.fill, a.endTime, a.write, a.pfGAMG)
         print("case %s: Qair %.5g m3/s (1 mm slice)" % (case, Qair)); sys.stdout.flush()
         run(case)
-        sf = os.path.join(case, "postProcessing", "discharge", "0", "steadyFlow.dat")
+        sf = os.path.join(case, "postProcessing", "orificeMassFlow", "0",
+                          "steadyFlow.dat")
         if os.path.exists(sf):
             print(open(sf).read())
         sys.stdout.flush()

@@ -1,32 +1,27 @@
 #!/usr/bin/python3
 """Post-processing of runs/ -> *.csv and *.png in this folder (see README.md)."""
-import os, re, glob, math, csv
+import os, re, glob, math, csv, sys
 import numpy as np
 import matplotlib; matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 here = os.path.dirname(os.path.abspath(__file__))
 runs = os.path.join(here, 'runs')
 RHO, G, T = 1500.0, 9.81, 1e-3
+sys.path.insert(0, os.path.join(here, '..', '..', 'python'))
+from gdf import records  # noqa: E402
 
 def dat(name):
-    f = glob.glob(os.path.join(runs, name, 'postProcessing/orificeMassFlow1/*/orificeMassFlow.dat'))[0]
-    a = np.loadtxt(f, comments='#')
+    a = records.read_flow(os.path.join(runs, name))
     return dict(t=a[:, 0], Qi=a[:, 1] / T, dis=a[:, 2], rem=a[:, 3], bal=a[:, 4], oth=a[:, 5] / T)
 
 def steady(name):
-    f = glob.glob(os.path.join(runs, name, 'postProcessing/orificeMassFlow1/*/steadyFlow.dat'))[0]
-    d = {}
-    for l in open(f):
-        l = l.split('//')[0].split()
-        if len(l) >= 2:
-            try: d[l[0]] = float(l[1])
-            except ValueError: d[l[0]] = l[1]
+    d = records.read_steady(os.path.join(runs, name))
     for k in ('Q', 'QMean', 'QStd', 'QMedian'):
         if k in d: d[k] /= T          # per metre of thickness
     return d
 
 def exists(name):
-    return bool(glob.glob(os.path.join(runs, name, 'postProcessing/orificeMassFlow1/*/steadyFlow.dat')))
+    return records.has_steady(os.path.join(runs, name))
 
 def wall(name):
     return float(open(os.path.join(runs, name, 'wall.txt')).read())

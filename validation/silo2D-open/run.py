@@ -73,7 +73,7 @@ purgeWrite 0; writeFormat binary; writePrecision 8; timeFormat general; timePrec
 runTimeModifiable false; adjustTimeStep yes; maxCo %g; maxAlphaCo %g; maxDeltaT 1e-3;
 functions
 {
-    orificeMassFlow1
+    orificeMassFlow
     {
         type orificeMassFlow; libs ("libgranularFunctionObjects.so");
         patches (orifice);

@@ -12,6 +12,9 @@ stability.png, and the table printed for README.md.
 """
 import csv, os, re, shutil, subprocess, sys, time
 import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "..", "python"))
+from gdf import records  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.abspath(os.path.join(here, "..", ".."))
@@ -57,14 +60,12 @@ def run(name, edits, endTime=0.2, refine=1, timeout=600):
     nsteps = len(re.findall(r"^Time = ", logtxt, flags=re.M))
     amax = max([float(x) for x in re.findall(r"max ([0-9.e+-]+)\n", logtxt)] or [float("nan")])
     res = dict(name=name, rc=rc, wall=round(wall, 1), steps=nsteps, alphaMax=amax)
-    dat = os.path.join(case, "postProcessing/discharge/0/orificeMassFlow.dat")
-    sf = os.path.join(case, "postProcessing/discharge/0/steadyFlow.dat")
-    if os.path.exists(dat):
-        r = np.loadtxt(dat, comments="#", ndmin=2)
+    r = records.read_flow(case)
+    if r is not None:
         res.update(tEnd=r[-1, 0], balance=np.abs(r[:, 4]).max(), topOut=np.abs(r[:, 5]).max(),
                    QiMax=r[:, 1].max(), QiMin=r[:, 1].min())
-    if os.path.exists(sf):
-        d = dict(l.split()[:2] for l in open(sf) if l.strip() and not l.startswith("#"))
+    d = records.read_steady(case, numbers=False)
+    if d is not None:
         res["steady"] = d.get("found")
         if d.get("found") == "yes":
             res.update(Q=float(d["Q"]), halves=float(d["QHalvesDiff"]), Qstd=float(d["QStd"]))
