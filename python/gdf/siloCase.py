@@ -48,6 +48,8 @@ Material and gas, SI units
   -muW <->              wall friction (quasi2D, -frontAndBack walls) [0.1]
   -dilatancy <name>     dilatancyModel in granularProperties [none]
   -silo <preset>        Table I preset of the analytical block [nearest]
+  -analytical <file>    fitted parameters for the analytical block (the
+                        preset file siloFit -o writes: silo, C0, beta, ...)
 Run control
   -fill <mm>            fill height                          [0.8 H]
   -endTime <s>          [0.2]       -writeInterval <s>   [endTime/4]
@@ -71,6 +73,7 @@ CASE_OPTS = {  # name: (type, default)
     "fill": (float, None), "endTime": (float, 0.2),
     "writeInterval": (float, None), "case": (str, "."),
     "rhoF": (float, 1.2), "etaF": (float, 1.8e-5), "etaMax": (float, None),
+    "analytical": (str, None),
 }
 VARIANTS = {"3D": "3", "axi": "axi", "2D": "2", "quasi2D": "2"}
 GAS_MODELS = ("none", "Darcy", "Forchheimer")
@@ -126,6 +129,32 @@ def nearest_preset(p):
         return "cylinderLateralSlot" if p["shape"] == "cylinder" \
             else "boxLateralSlot"
     return "boxBottomSlot"
+
+
+FITTED = ("C0", "C0l", "beta", "alphaD", "alphaW", "gamma2", "lambda", "xiPhi",
+          "A")
+
+
+def read_analytical(path):
+    """'key value;' entries of a preset file (siloFit -o): silo and the
+    fitted parameters of siloFlowModel."""
+    import re
+    try:
+        text = re.sub(r"//.*", "", open(path).read())
+    except OSError as err:
+        raise CaseError("-analytical %s: %s" % (path, err))
+    out = []
+    for k, v in re.findall(r"(\w+)\s+([^;\s]+)\s*;", text):
+        if k == "silo":
+            if v not in PRESETS:
+                raise CaseError("-analytical %s: silo %s unknown" % (path, v))
+            out.append((k, v))
+        elif k in FITTED:
+            out.append((k, float(v)))
+        else:
+            raise CaseError("-analytical %s: '%s' is not a fitted parameter "
+                            "(%s)" % (path, k, " ".join(FITTED)))
+    return out
 
 
 def derive(c, meshargs):
@@ -199,13 +228,15 @@ def derive(c, meshargs):
         probe = ((2e-4, 0, 0), (2e-4, 0, H), int(round(p["H"])) + 1)
     else:
         probe = ((0, 0, 5e-4), (0, 0, H - 5e-4), int(round(p["H"])))
-    silo = c["silo"] or nearest_preset(p)
+    fitted = read_analytical(c["analytical"]) if c["analytical"] else []
+    silo = dict(fitted).get("silo") or c["silo"] or nearest_preset(p)
+    fitted = [(k, v) for k, v in fitted if k != "silo"]
     analytical = [("silo", silo), ("L", L), ("D", D)]
     if p["type"] == "slot" or planar:
         analytical.append(("W", W))
     analytical += [("d", d), ("phib", c["phib"]), ("rhoP", c["rhoP"]),
                    ("rhoF", c["rhoF"]), ("etaF", c["etaF"]),
-                   ("Qair", c["Qair"]), ("scale", scale)]
+                   ("Qair", c["Qair"]), ("scale", scale)] + fitted
     par = {
         "variant": variant, "shape": p["shape"], "orificePosition":
         p["orifice"], "orificeShape": p["type"], "L": L, "H": H, "D": D,
