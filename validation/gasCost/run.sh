@@ -4,6 +4,7 @@
 # none / Darcy / Forchheimer, run one after the other.  Writes results.csv.
 here=$(cd "${0%/*}" && pwd)
 [ -n "${WM_PROJECT_DIR:-}" ] || . "$here/../../etc/bashrc"
+export PYTHONPATH=$here/../../python${PYTHONPATH:+:$PYTHONPATH}
 rm -rf "$here/runs"; mkdir -p "$here/runs"
 echo "gasModel,steps,wall_s,cpu_s,Q_kg_s_m,picard_mean,picard_max,pf_share" > "$here/results.csv"
 for m in none Darcy Forchheimer
@@ -25,7 +26,8 @@ m, t0, t1 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 log = open("log.granularDarcyFoam").read()
 steps = len(re.findall(r"^Time = ", log, flags=re.M))
 cpu = float(re.findall(r"ExecutionTime = ([0-9.e+-]+) s", log)[-1])
-Q = [l.split()[1] for l in open("postProcessing/discharge/0/steadyFlow.dat") if l.startswith("Q ")][0]
+from gdf import records   # on PYTHONPATH from etc/bashrc
+Q = records.read_steady(".", numbers=False)["Q"]
 it = [int(x) for x in re.findall(r"Forchheimer\): ([0-9]+) Picard", log)]
 # pf share: count of linear pf solves against the two momentum + one pressure solve per step
 npf = len(re.findall(r"Solving for pf", log))

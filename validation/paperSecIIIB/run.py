@@ -121,7 +121,7 @@ if __name__ == "__main__":
                     help="GAMG instead of PCG for pf (same tolerance 1e-10)")
     a = ap.parse_args()
     if not os.environ.get("WM_PROJECT_DIR"):
-        sys.exit("source /work/main/etc/bashrc first")
+        sys.exit("source etc/bashrc (of this repository) first")
     print("L %.4g m D %.4g m sqrt(gL^3) %.5g m2/s etaMax %.5g etaMin %.4g "
           "kappaV %.5g m2" % (L, D, sgL3, etaMax, etaMin, kappaV))
     for name in a.cases.split(","):

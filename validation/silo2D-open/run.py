@@ -4,7 +4,7 @@
 Usage: ./run.py [step ...]   steps: scaling fill balance parallel bench benchYield scalingFine post
 (no argument = all, in that order; `post` only re-reads runs/ and writes
 CSV + PNG).  Runs go to runs/ (git-ignored), ONE simulation at a time.
-Needs `. /work/main/etc/bashrc` (done here if WM_PROJECT_DIR is unset).
+Needs the project environment, `. etc/bashrc` (done here if WM_PROJECT_DIR is unset).
 """
 import os, sys, subprocess, shutil, time, re, math
 here = os.path.dirname(os.path.abspath(__file__))
@@ -131,7 +131,7 @@ def do(step):
 
 if __name__ == '__main__':
     if not os.environ.get('WM_PROJECT_DIR'):
-        sys.exit('source /work/main/etc/bashrc first')
+        sys.exit("source etc/bashrc (of this repository) first")
     steps = sys.argv[1:] or ['scaling', 'fill', 'balance', 'parallel', 'scalingFine', 'bench', 'benchYield', 'post']
     for s in steps:
         if s == 'post':

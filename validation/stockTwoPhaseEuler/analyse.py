@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Reduce the runs to results.csv: wall s per simulated s, dt, Q (kg/s/m)."""
-import glob, os, re, math, csv
+import glob, os, re, math, csv, sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', '..', 'python'))
+from gdf import records  # noqa: E402
 here = os.path.dirname(os.path.abspath(__file__))
 rhoP, thick, rhob, g, D, C = 2500.0, 1e-3, 1500.0, 9.81, 8e-3, 1.5
 Qan = C*rhob*math.sqrt(g)*D**1.5   # = 5.04 kg/s/m (the brief quoted ~3.8, i.e. C ~ 1.13)
@@ -29,7 +32,7 @@ for run in sorted(glob.glob(os.path.join(here, 'run-*'))):
     if not os.path.exists(os.path.join(run, 'wall.txt')): continue
     if name == 'granularDarcyFoam':
         log = os.path.join(run, 'log.granularDarcyFoam')
-        r = num(os.path.join(run, 'postProcessing/discharge/0/orificeMassFlow.dat'))
+        r = records.read_flow(run)                          # gdf.records
         t = [x[0] for x in r]; q = [x[1] for x in r]       # already kg/s per metre
         Minv = [x[3] for x in r]                            # remaining kg/m
         tinv = t
