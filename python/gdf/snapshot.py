@@ -4,7 +4,7 @@ matplotlib on the cell centres of the plane y = 0 (bin/siloSnapshot).
 
 Cell centres and volumes come from OpenFOAM's postProcess (writeCellCentres,
 writeCellVolumes); a 3D mesh keeps the cells whose centre lies within half a
-cell size (V^(1/3)/2) of y = 0; an axisymmetric wedge is mirrored about the
+cell size (0.75 V^(1/3)) of y = 0; an axisymmetric wedge is mirrored about the
 axis; a 2D slice keeps every cell.
 """
 import glob
@@ -81,7 +81,7 @@ def snapshot(case, png, t=None):
     if variant in ("2D", "quasi2D", "axi"):
         keep = np.ones(n, bool)
     else:
-        keep = np.abs(C[:, 1]) <= 0.5 * h + 1e-12
+        keep = np.abs(C[:, 1]) <= 0.75 * h + 1e-12
     x, z = C[keep, 0], C[keep, 2]
     vals = {}
     U = field(case, t, "U", n)
@@ -124,7 +124,9 @@ def snapshot(case, png, t=None):
         ax.set_xlabel("x [mm]")
     axes[0][0].set_ylabel("z [mm]")
     title = gcase.describe(par) or os.path.basename(os.path.abspath(case))
-    fig.suptitle("%s; t = %s s, plane y = 0" % (title, t), fontsize=8)
+    import textwrap
+    fig.suptitle("\n".join(textwrap.wrap("%s; t = %s s, plane y = 0"
+                                         % (title, t), 70)), fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
