@@ -54,6 +54,9 @@ Run control
   -fill <mm>            fill height                          [0.8 H]
   -endTime <s>          [0.2]       -writeInterval <s>   [endTime/4]
   -case <dir>           case directory (created)             [.]
+  -clean                remove the results of an earlier run in the case
+                        (time directories, processor*, postProcessing);
+                        without it siloCase refuses such a case
   -help                 this text
 
 Example (cylinder L 80 mm, lateral disk D 15 mm at 30 mm, 12 L/min):
@@ -65,6 +68,7 @@ Example (cylinder L 80 mm, lateral disk D 15 mm at 30 mm, 12 L/min):
 MESH_OPTS = ("shape", "L", "T", "H", "orifice", "type", "D", "W", "zo", "dx",
              "refine", "ratio", "mesher")
 MESH_FLAGS = ("tet", "frontAndBack", "noCheck")
+CASE_FLAGS = ("clean",)
 CASE_OPTS = {  # name: (type, default)
     "variant": (str, "3D"), "thickness": (float, None),
     "d": (float, 538e-6), "rhoP": (float, 2500.0), "phib": (float, 0.6),
@@ -88,6 +92,7 @@ class CaseError(Exception):
 def parse_args(argv):
     """Split argv into siloMesh's arguments and siloCase's own options."""
     c = {k: v[1] for k, v in CASE_OPTS.items()}
+    c.update({k: False for k in CASE_FLAGS})
     meshargs = []
     i = 0
     while i < len(argv):
@@ -98,8 +103,11 @@ def parse_args(argv):
         key = a.lstrip("-")
         if not a.startswith("-"):
             raise CaseError("unexpected argument '%s' (see -help)" % a)
-        if key in MESH_FLAGS:
-            meshargs.append(a)
+        if key in MESH_FLAGS or key in CASE_FLAGS:
+            if key in CASE_FLAGS:
+                c[key] = True
+            else:
+                meshargs.append(a)
             i += 1
             continue
         if key not in MESH_OPTS and key not in CASE_OPTS:
@@ -353,6 +361,20 @@ def write_case(case, par, cmdline):
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
 
 
+def results(case):
+    """Results of an earlier run in case: time directories > 0,
+    processor*, postProcessing."""
+    out = []
+    for d in sorted(os.listdir(case)) if os.path.isdir(case) else []:
+        try:
+            if float(d) > 0:
+                out.append(d)
+        except ValueError:
+            if d.startswith("processor") or d == "postProcessing":
+                out.append(d)
+    return out
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     try:
@@ -362,6 +384,14 @@ def main(argv=None):
         sys.stderr.write("siloCase: error: %s\n" % err)
         return 2
     case = os.path.abspath(c["case"])
+    old = results(case)
+    if old and not c["clean"]:
+        sys.stderr.write("siloCase: error: %s holds results of an earlier run "
+                         "(%s): a new mesh would not fit them; remove them or "
+                         "add -clean\n" % (case, " ".join(old[:6])))
+        return 2
+    for d in old:
+        shutil.rmtree(os.path.join(case, d), ignore_errors=True)
     os.makedirs(case, exist_ok=True)
     cmdline = " ".join(argv)
     print("siloCase: %s %s silo, %s %s orifice, variant %s -> %s"
