@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Post-processing of runs/ -> *.csv and *.png in this folder (see README.md)."""
-import os, re, glob, math, csv, sys
+import os, re, math, csv, sys
 import numpy as np
 import matplotlib; matplotlib.use('Agg')
 import matplotlib.pyplot as plt
