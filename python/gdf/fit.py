@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from . import analytical
+from . import analytical, cli
 
 # user-facing names (siloFlowRate's and siloFlowModel's keywords) ->
 # gdf.analytical's preset keys; A is a keyword of the model itself
@@ -148,31 +148,13 @@ Prints each value with its 1-sigma uncertainty and the siloFlowRate options;
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    a = {"silo": None, "fit": None, "phib": 0.6, "rhoP": 2500.0, "o": None,
-         "darcy": False}
-    files = []
-    i = 0
-    while i < len(argv):
-        k = argv[i]
-        if k in ("-h", "-help", "--help"):
-            sys.stdout.write(USAGE)
-            return 0
-        if k == "-darcy":
-            a["darcy"] = True
-            i += 1
-            continue
-        if k.startswith("-") and k[1:] in a:
-            if i + 1 >= len(argv):
-                sys.stderr.write("siloFit: %s needs a value\n" % k)
-                return 2
-            a[k[1:]] = argv[i + 1]
-            i += 2
-            continue
-        if k.startswith("-"):
-            sys.stderr.write("siloFit: unknown option %s (see -help)\n" % k)
-            return 2
-        files.append(k)
-        i += 1
+    opts = {"silo": (str, None), "fit": (str, None), "phib": (float, 0.6),
+            "rhoP": (float, 2500.0), "o": (str, None)}
+    try:
+        a, files = cli.parse(argv, opts, ("darcy",), USAGE, positional=True)
+    except cli.UsageError as err:
+        sys.stderr.write("siloFit: %s\n" % err)
+        return 2
     if a["silo"] not in analytical.PRESETS or len(files) != 1:
         sys.stderr.write("siloFit: need -silo PRESET (%s) and one CSV file "
                          "(see -help)\n" % " | ".join(analytical.PRESETS))

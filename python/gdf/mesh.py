@@ -28,7 +28,7 @@ import subprocess
 import sys
 import time
 
-from . import polymesh
+from . import cli, polymesh
 
 USAGE = """\
 Usage: siloMesh [OPTIONS]     (run inside an OpenFOAM case, or use -case DIR)
@@ -112,34 +112,10 @@ FLAGS = ("tet", "noCheck", "frontAndBack")
 
 
 def parse_args(argv):
-    p = {k: v[1] for k, v in OPTS.items()}
-    for f in FLAGS:
-        p[f] = False
-    i = 0
-    while i < len(argv):
-        a = argv[i]
-        if a in ("-help", "--help", "-h"):
-            sys.stdout.write(USAGE)
-            sys.exit(0)
-        if not a.startswith("-"):
-            raise ParamError("unexpected argument '%s' (see -help)" % a)
-        key = a.lstrip("-")
-        if key in FLAGS:
-            p[key] = True
-            i += 1
-            continue
-        if key not in OPTS:
-            raise ParamError("unknown option '%s' (see -help)" % a)
-        if i + 1 >= len(argv):
-            raise ParamError("option '%s' needs a value" % a)
-        typ = OPTS[key][0]
-        try:
-            p[key] = typ(argv[i + 1])
-        except ValueError:
-            raise ParamError("option '%s': '%s' is not a number"
-                             % (a, argv[i + 1]))
-        i += 2
-    return p
+    try:
+        return cli.parse(argv, OPTS, FLAGS, USAGE)[0]
+    except cli.UsageError as err:
+        raise ParamError(str(err))
 
 
 def choose(p, key, valid):

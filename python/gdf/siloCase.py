@@ -14,7 +14,7 @@ import shutil
 import subprocess
 import sys
 
-from . import mesh
+from . import cli, mesh
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TEMPLATE = os.path.join(TOP, "etc", "siloCase")
@@ -91,39 +91,18 @@ class CaseError(Exception):
 
 def parse_args(argv):
     """Split argv into siloMesh's arguments and siloCase's own options."""
-    c = {k: v[1] for k, v in CASE_OPTS.items()}
-    c.update({k: False for k in CASE_FLAGS})
+    opts = dict(CASE_OPTS)
+    opts.update({k: (str, None) for k in MESH_OPTS})
+    try:
+        p, _ = cli.parse(argv, opts, MESH_FLAGS + CASE_FLAGS, USAGE)
+    except cli.UsageError as err:
+        raise CaseError(str(err))
     meshargs = []
-    i = 0
-    while i < len(argv):
-        a = argv[i]
-        if a in ("-help", "--help", "-h"):
-            sys.stdout.write(USAGE)
-            sys.exit(0)
-        key = a.lstrip("-")
-        if not a.startswith("-"):
-            raise CaseError("unexpected argument '%s' (see -help)" % a)
-        if key in MESH_FLAGS or key in CASE_FLAGS:
-            if key in CASE_FLAGS:
-                c[key] = True
-            else:
-                meshargs.append(a)
-            i += 1
-            continue
-        if key not in MESH_OPTS and key not in CASE_OPTS:
-            raise CaseError("unknown option '%s' (see -help)" % a)
-        if i + 1 >= len(argv):
-            raise CaseError("option '%s' needs a value" % a)
-        v = argv[i + 1]
-        if key in MESH_OPTS:
-            meshargs += [a, v]
-        else:
-            try:
-                c[key] = CASE_OPTS[key][0](v)
-            except ValueError:
-                raise CaseError("option '%s': '%s' is not a number" % (a, v))
-        i += 2
-    return c, meshargs
+    for k in MESH_OPTS:
+        if p[k] is not None:
+            meshargs += ["-" + k, p[k]]
+    meshargs += ["-" + k for k in MESH_FLAGS if p[k]]
+    return {k: p[k] for k in list(CASE_OPTS) + list(CASE_FLAGS)}, meshargs
 
 
 def nearest_preset(p):
