@@ -322,7 +322,8 @@ def write_case(case, par, cmdline):
         dest = os.path.join(case, "0.orig" if rel == "0" else rel)
         os.makedirs(dest, exist_ok=True)
         for f in files:
-            if f == "poreGasDiagnostics" and par["gasModel"] == "none":
+            if f == "README.md" or \
+                    (f == "poreGasDiagnostics" and par["gasModel"] == "none"):
                 continue
             shutil.copyfile(os.path.join(root, f), os.path.join(dest, f))
     stale = os.path.join(case, "system", "poreGasDiagnostics")
