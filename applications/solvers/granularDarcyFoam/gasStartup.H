@@ -5,7 +5,8 @@
 // the model's orifice area S0 is the mesh's: the summed area of the orifice
 // patches times 'scale' (whole silo / mesh; from 'analytical', else from the
 // function object, else 1).  The orifice patches are those where pf is fixed
-// (gas coupled), else the function object's 'patches', else 'orifice'.
+// (gas coupled; only the function object's 'patches', or 'orifice', among
+// them if any is), else the function object's 'patches', else 'orifice'.
 const dictionary* orificeFoDictPtr = nullptr;
 if (runTime.controlDict().found("functions"))
 {
@@ -76,9 +77,20 @@ if
     {
         scale = orificeFoDictPtr->get<scalar>("scale");
     }
+    wordRes names(1, wordRe("orifice"));
+    if (orificeFoDictPtr && orificeFoDictPtr->found("patches"))
+    {
+        names = orificeFoDictPtr->get<wordRes>("patches");
+    }
+    const labelHashSet namedPatches
+    (
+        mesh.boundaryMesh().patchSet(names, false)
+    );
     labelHashSet orificePatches;
     if (gasCoupled)
     {
+        // the fixed-value pf patches; among them the named ones if any
+        // (a top held at p_f = 0 is not an orifice)
         forAll(pf.boundaryField(), patchi)
         {
             if (pf.boundaryField()[patchi].fixesValue())
@@ -86,15 +98,16 @@ if
                 orificePatches.insert(patchi);
             }
         }
+        labelHashSet both(orificePatches);
+        both &= namedPatches;
+        if (!both.empty())
+        {
+            orificePatches = both;
+        }
     }
     else
     {
-        wordRes names(1, wordRe("orifice"));
-        if (orificeFoDictPtr && orificeFoDictPtr->found("patches"))
-        {
-            names = orificeFoDictPtr->get<wordRes>("patches");
-        }
-        orificePatches = mesh.boundaryMesh().patchSet(names, false);
+        orificePatches = namedPatches;
     }
     scalar Smesh = 0;
     wordList patchNames;
