@@ -10,6 +10,7 @@ tree etc/siloCase/ of the project.
 """
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -47,6 +48,10 @@ Material and gas, SI units
   -etaMax <Pa s>        viscosity cap [100 rho_b sqrt(g L^3), rounded]
   -muW <->              wall friction (quasi2D, -frontAndBack walls) [0.1]
   -dilatancy <name>     dilatancyModel in granularProperties [none]
+  -dilatancyCoeffs '<k v; ...>'  entries of its <name>Coeffs [the model's
+                        defaults], e.g. 'K 4; phiMin 0.3;'
+  -top inject|open      top boundary of the gas: air injected at -Qair (0:
+                        closed), or open to the atmosphere (p_f = 0) [inject]
   -silo <preset>        Table I preset of the analytical block [nearest]
   -analytical <file>    fitted parameters for the analytical block (the
                         preset file siloFit -o writes: silo, C0, beta, ...)
@@ -74,6 +79,7 @@ CASE_OPTS = {  # name: (type, default)
     "d": (float, 538e-6), "rhoP": (float, 2500.0), "phib": (float, 0.6),
     "Qair": (float, 0.0), "gasModel": (str, "Forchheimer"),
     "muW": (float, 0.1), "dilatancy": (str, "none"), "silo": (str, None),
+    "dilatancyCoeffs": (str, ""), "top": (str, "inject"),
     "fill": (float, None), "endTime": (float, 0.2),
     "writeInterval": (float, None), "case": (str, "."),
     "rhoF": (float, 1.2), "etaF": (float, 1.8e-5), "etaMax": (float, None),
@@ -161,6 +167,14 @@ def derive(c, meshargs):
             raise CaseError("-%s %g: must be > 0" % (k, c[k]))
     if not 0 < c["phib"] < 1:
         raise CaseError("-phib %g: valid range (0, 1)" % c["phib"])
+    if c["top"] not in ("inject", "open"):
+        raise CaseError("-top %s: valid: inject, open" % c["top"])
+    if c["top"] == "open" and c["Qair"] != 0:
+        raise CaseError("-top open with -Qair %g: an open top injects no air"
+                        % c["Qair"])
+    if c["dilatancyCoeffs"] and c["dilatancy"] == "none":
+        raise CaseError("-dilatancyCoeffs without -dilatancy: dilatancyModel "
+                        "none has no coefficients")
     if c["Qair"] < 0:
         raise CaseError("-Qair %g: must be >= 0" % c["Qair"])
     if c["muW"] < 0:
@@ -230,7 +244,8 @@ def derive(c, meshargs):
         "W": W, "d": d, "rhoP": c["rhoP"], "phib": c["phib"],
         "rhoF": c["rhoF"], "etaF": c["etaF"], "Qair": c["Qair"],
         "gasModel": c["gasModel"], "muW": c["muW"],
-        "dilatancyModel": c["dilatancy"],
+        "dilatancyModel": c["dilatancy"], "top": c["top"],
+        "dilatancyCoeffs": c["dilatancyCoeffs"],
         "etaMax": c["etaMax"] if c["etaMax"] is not None
         else float(round(100 * rhob * math.sqrt(G * L ** 3))),
         "etaMin": float("%.1g" % (rhob * d * math.sqrt(G * d))),
@@ -278,6 +293,7 @@ COMMENTS = {
     "probeStart": "axis probe line (axi: just off the axis) [m]",
     "wallFrictionGap": "quasi2D: gap of the Eq. 14 wall friction = T [m]",
     "dilatancyModel": "none | PailhaPouliquen",
+    "top": "gas at the top: inject (Qair, 0 = closed) | open (p_f = 0)",
 }
 
 
@@ -291,7 +307,7 @@ def parameters_text(par, cmdline):
            "// others: change a silo by running siloCase again, e.g.",
            "//   siloCase " + cmdline, ""]
     for k, v in par.items():
-        if k == "analytical":
+        if k in ("analytical", "dilatancyCoeffs"):
             continue
         c = COMMENTS.get(k)
         line = "%-16s %s;" % (k, fmt(v))
@@ -329,6 +345,20 @@ def write_case(case, par, cmdline):
     stale = os.path.join(case, "system", "poreGasDiagnostics")
     if par["gasModel"] == "none" and os.path.exists(stale):
         os.remove(stale)
+    if par["dilatancyCoeffs"]:
+        with open(os.path.join(case, "constant", "granularProperties"),
+                  "a") as f:
+            f.write("%sCoeffs { %s }\n" % (par["dilatancyModel"],
+                                            par["dilatancyCoeffs"]))
+    if par["top"] == "open":
+        pf = os.path.join(case, "0.orig", "pf")
+        txt = open(pf).read()
+        new = re.sub(r"^(\s*top\s*)\{[^}]*\}",
+                     r"\1{ type fixedValue; value uniform 0; }  // open top",
+                     txt, count=1, flags=re.M)
+        if new == txt:
+            raise CaseError("0/pf template has no top entry")
+        open(pf, "w").write(new)
     if par["variant"] == "quasi2D":
         with open(os.path.join(case, "constant", "granularProperties"),
                   "a") as f:

@@ -21,6 +21,23 @@
     {
         granularKeys.append(dilatancyName + "Coeffs");
     }
+    // A siloCase case #includes system/siloParameters into its
+    // dictionaries: those entries are the case's parameters (macros), not
+    // misspelt keywords
+    wordList parameterKeys;
+    {
+        const fileName parFile(runTime.system()/"siloParameters");
+        if (isFile(runTime.path()/parFile))
+        {
+            IOdictionary siloParameters
+            (
+                IOobject("siloParameters", runTime.system(), mesh,
+                    IOobject::MUST_READ, IOobject::NO_WRITE, false)
+            );
+            parameterKeys = siloParameters.toc();
+        }
+    }
+    granularKeys.append(parameterKeys);
     checkedEntries::checkKeywords(granularProperties, granularKeys);
     if (granularProperties.isDict("wallFriction"))
     {
@@ -37,11 +54,12 @@
         "ForchheimerTolerance", "analytical"
     });
     gasKeys.append(permeabilityModel::keywords(gasProperties));
+    gasKeys.append(parameterKeys);
     checkedEntries::checkKeywords(gasProperties, gasKeys);
     if (gasProperties.isDict("analytical"))
     {
         wordList analyticalKeys(siloFlowModel::keywords);
-        analyticalKeys.append("Qair");
+        analyticalKeys.append(wordList({"Qair", "scale"}));  // scale: gasStartup.H
         checkedEntries::checkKeywords
         (
             gasProperties.subDict("analytical"), analyticalKeys
