@@ -26,6 +26,7 @@ License
 #include "checkedEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <cstdlib>
 #include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -159,13 +160,63 @@ void Foam::functionObjects::orificeMassFlow::readDensity
         FatalIOErrorInFunction(dict)
             << "No 'rho' [kg/m3] in dictionary " << dict.name()
             << " and no constant/granularProperties to take"
-            << " rho = phib*rhoP from" << exit(FatalIOError);
+            << (solidFraction_ ? " rho = rhoP" : " rho = phib*rhoP")
+            << " from" << exit(FatalIOError);
+    }
+
+    const dimensionedScalar rhoP(get(gp(), "rhoP", dimDensity, positive()));
+
+    if (solidFraction_)
+    {
+        // alpha is the solid volume fraction: the grain density
+        rho_ = rhoP.value();
+        return;
     }
 
     const dimensionedScalar phib(get(gp(), "phib", dimless, fraction()));
-    const dimensionedScalar rhoP(get(gp(), "rhoP", dimDensity, positive()));
 
     rho_ = (phib*rhoP).value();
+}
+
+
+void Foam::functionObjects::orificeMassFlow::readStop
+(
+    const dictionary& dict
+)
+{
+    using namespace checkedEntries;
+
+    const dictionary* sPtr = dict.findDict("steadyStop");
+
+    stopEnabled_ = sPtr && sPtr->getOrDefault<bool>("enabled", true);
+
+    if (!stopEnabled_)
+    {
+        return;
+    }
+
+    const dictionary& sDict = *sPtr;
+
+    stopTolerance_ =
+        get(sDict, "tolerance", dimless, fraction()).value();
+    stopMinWindow_ =
+        get(sDict, "minWindow", dimTime, positive()).value();
+    stopRestartWindow_ = sDict.getOrDefault<bool>("restartWindow", false);
+}
+
+
+Foam::scalar Foam::functionObjects::orificeMassFlow::asWritten
+(
+    const scalar v
+) const
+{
+    // The stream settings of initStream: scientific, writePrecision_
+    std::ostringstream oss;
+    oss.setf(std::ios_base::scientific, std::ios_base::floatfield);
+    oss.precision(writePrecision_);
+    oss << v;
+
+    return std::strtod(oss.str().c_str(), nullptr);
 }
 
 
@@ -362,6 +413,7 @@ void Foam::functionObjects::orificeMassFlow::writeFileHeader(Ostream& os)
     );
     writeHeaderValue(os, "Bulk density rho [kg/m3]", rho_);
     writeHeaderValue(os, "Mesh-to-silo scale [-]", scale_);
+    writeHeaderValue(os, "Granular volume fraction", alphaName_);
     writeHeaderValue(os, "Granular flux", alphaPhiName_);
     writeHeader
     (
@@ -427,6 +479,18 @@ Foam::functionObjects::orificeMassFlow::orificeMassFlow
     scale_(1),
     steadyTolerance_(0.1),
     steadyAveraging_(0.05),
+    stopEnabled_(false),
+    stopTolerance_(0.005),
+    stopMinWindow_(0),
+    stopRestartWindow_(false),
+    runStartTime_(runTime.value()),
+    stopped_(false),
+    stopTime_(0),
+    lastStop_{false, false, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
+    alphaGiven_(false),
+    alphaPhiGiven_(false),
+    solidFraction_(false),
+    lastWriteIndex_(-1),
     model_(),
     Qair_(0),
     fallbackReported_(false),
@@ -442,6 +506,20 @@ Foam::functionObjects::orificeMassFlow::orificeMassFlow
     balanceError_(0)
 {
     writeToFile_ = true;
+
+    // The state at 17 significant digits, whatever the case's
+    // writePrecision (the scalar entries above are rounded to it)
+    if (foundProperty("exactState"))
+    {
+        std::istringstream iss(getProperty<string>("exactState", string()));
+        double M0 = 0, md = 0, mo = 0;
+        if (iss >> M0 >> md >> mo)
+        {
+            M0_ = M0;
+            discharged_ = md;
+            totalOut_ = mo;
+        }
+    }
 
     read(dict);
 
@@ -473,11 +551,31 @@ bool Foam::functionObjects::orificeMassFlow::read(const dictionary& dict)
 
     setPatches(dict);
 
-    dict.readIfPresent("alpha", alphaName_);
-    dict.readIfPresent("alphaPhi", alphaPhiName_);
+    // Defaults: the solid volume fraction and flux of a variable packing
+    // (grainFraction, grainPhi0, with rho = rhoP) when the solver
+    // registers them, otherwise alpha.grains, alphaPhi0.grains and
+    // rho = phib*rhoP
+    alphaGiven_ = dict.readIfPresent("alpha", alphaName_);
+    if (!alphaGiven_)
+    {
+        alphaName_ =
+            mesh_.foundObject<volScalarField>("grainFraction")
+          ? "grainFraction" : "alpha.grains";
+    }
+    alphaPhiGiven_ = dict.readIfPresent("alphaPhi", alphaPhiName_);
+    if (!alphaPhiGiven_)
+    {
+        alphaPhiName_ =
+            mesh_.foundObject<surfaceScalarField>("grainPhi0")
+          ? "grainPhi0" : "alphaPhi0.grains";
+    }
     dict.readIfPresent("phi", phiName_);
 
+    solidFraction_ = (alphaName_ == "grainFraction");
+
     readDensity(dict);
+
+    readStop(dict);
 
     steadyTolerance_ =
         checkedEntries::getOrDefault
@@ -504,6 +602,15 @@ bool Foam::functionObjects::orificeMassFlow::read(const dictionary& dict)
         << "    scale            " << scale_ << nl
         << "    steadyTolerance  " << steadyTolerance_ << nl
         << "    steadyAveraging  " << steadyAveraging_ << nl;
+
+    if (stopEnabled_)
+    {
+        Info<< "    steadyStop       tolerance " << stopTolerance_
+            << ", minWindow " << stopMinWindow_ << " s"
+            << (stopRestartWindow_ ? ", window from this run's start" : "")
+            << " (end time " << time_.endTime().value() << " s at most)"
+            << nl;
+    }
 
     if (model_.valid())
     {
@@ -548,6 +655,18 @@ bool Foam::functionObjects::orificeMassFlow::execute()
     }
 
     const volScalarField& alpha = *alphaPtr;
+
+    if
+    (
+        !alphaPhiGiven_ && alphaPhiName_ != "grainPhi0"
+     && mesh_.foundObject<surfaceScalarField>("grainPhi0")
+    )
+    {
+        // Registered after this function object was constructed
+        alphaPhiName_ = "grainPhi0";
+        Info<< type() << " " << name() << ": using " << alphaPhiName_
+            << endl;
+    }
 
     const auto* alphaPhiPtr =
         mesh_.findObject<surfaceScalarField>(alphaPhiName_);
@@ -632,6 +751,12 @@ bool Foam::functionObjects::orificeMassFlow::execute()
     setProperty("M0", M0_);
     setProperty("discharged", discharged_);
     setProperty("totalOut", totalOut_);
+    {
+        std::ostringstream oss;
+        oss.precision(17);
+        oss << M0_ << ' ' << discharged_ << ' ' << totalOut_;
+        setProperty("exactState", string(oss.str()));
+    }
 
     setResult("Qi", Qi_);
     setResult("discharged", discharged_);
@@ -645,15 +770,23 @@ bool Foam::functionObjects::orificeMassFlow::execute()
 
 bool Foam::functionObjects::orificeMassFlow::write()
 {
-    if (lastTimeIndex_ != time_.timeIndex() || M0_ < 0)
+    if
+    (
+        lastTimeIndex_ != time_.timeIndex() || M0_ < 0
+     || lastWriteIndex_ == time_.timeIndex()
+    )
     {
-        // Nothing computed for this time
+        // Nothing computed for this time, or its row already written
         return true;
     }
+    lastWriteIndex_ = time_.timeIndex();
 
     Ostream& os = file();
 
-    writeCurrentTime(os);
+    // The time at the file's precision, as every other column (not
+    // Time::timeName, whose precision depends on the run's history)
+    const scalar tNow = time_.timeOutputValue();
+    os  << setw(charWidth()) << tNow;
 
     os  << Qi_ << tab
         << discharged_ << tab
@@ -671,9 +804,11 @@ bool Foam::functionObjects::orificeMassFlow::write()
 
     os  << endl;
 
-    tHist_.append(time_.timeOutputValue());
-    QHist_.append(Qi_);
-    mHist_.append(discharged_);
+    // The history as it reads back from the file, so that a restarted
+    // run sees the same numbers as an uninterrupted one
+    tHist_.append(asWritten(tNow));
+    QHist_.append(asWritten(Qi_));
+    mHist_.append(asWritten(discharged_));
 
     Log << type() << " " << name() << " write:" << nl
         << "    Qi = " << Qi_ << " kg/s" << nl
@@ -682,6 +817,8 @@ bool Foam::functionObjects::orificeMassFlow::write()
         << "    balanceError = " << balanceError_ << nl
         << "    otherOutflow = " << otherQ_ << " kg/s" << nl
         << endl;
+
+    checkStop();
 
     return true;
 }

@@ -53,6 +53,14 @@ Description
     standard deviation of Q_i in the window and the relative difference of
     the slopes of its first and second halves.
 
+    Steady-state stop (optional sub-dictionary steadyStop): after each row
+    the trailing window (the second half of the flow so far, at least
+    minWindow) is split in thirds; when the least-squares slopes of the
+    discharged mass over the thirds agree to the tolerance (relative to
+    the slope over the window), the run is ended (stopAt writeNow: the
+    next step is the last and is written) and the window's slope is the
+    steady Q.  A run reaching endTime without that says so.
+
     Restart: the initial mass, the discharged mass and the cumulative
     outflows are kept in the function-object state (\<time\>/uniform/
     functionObjects/functionObjectProperties), together with the start
@@ -74,6 +82,12 @@ Usage
         phi             phi;
         rho             1500;
         steadyTolerance 0.1;
+        steadyStop
+        {
+            tolerance       0.005;
+            minWindow       0.02;
+            restartWindow   no;
+        }
         analytical
         {
             silo    cylinderBottomDisk;
@@ -91,13 +105,14 @@ Usage
         Property     | Description                         | Required | Default
         type         | type name: orificeMassFlow          | yes |
         patches      | orifice patch names (wordRes, groups) | yes |
-        alpha        | granular volume fraction field      | no  | alpha.grains
-        alphaPhi     | granular flux [m3/s] (1)  | no  | alphaPhi0.grains
+        alpha        | granular volume fraction field (2)  | no  | alpha.grains
+        alphaPhi     | granular flux [m3/s] (1,2) | no  | alphaPhi0.grains
         phi          | mixture volumetric flux [m3/s]      | no  | phi
-        rho          | bulk density [kg/m3]                | no  | phib*rhoP
+        rho          | density of alpha [kg/m3] (2)        | no  | phib*rhoP
         scale        | mesh-to-silo factor: 360/angle (wedge), silo/mesh thickness (2D slice) | no | 1
         steadyTolerance | relative band of the steady window | no | 0.1
         steadyAveraging | running-mean width / flow period | no  | 0.05
+        steadyStop   | tolerance, minWindow [s], restartWindow | no |
         analytical   | siloFlowModel dict, plus Qair [m3/s] | no |
         writePrecision | digits in the .dat file           | no  | controlDict
         log          | write to standard output            | no  | yes
@@ -105,6 +120,8 @@ Usage
 
     (1) If not registered, alpha_b*phi on the patches is used instead (said
     once in the log; the balance is then approximate).
+    (2) With a variable packing registered by the solver (grainFraction,
+    grainPhi0), the defaults are grainFraction, grainPhi0 and rho = rhoP.
 
     Without \c rho, phib (dimless) and rhoP [kg/m3] are read from the top
     level of constant/granularProperties.  Without phib and rhoP of its
@@ -112,7 +129,8 @@ Usage
     when that file exists.
 
     Output, in postProcessing/\<name\>/\<first start time\>/:
-    - orificeMassFlow.dat: Time, Qi [kg/s], discharged [kg], remaining [kg],
+    - orificeMassFlow.dat (all columns, time too, at writePrecision):
+      Time, Qi [kg/s], discharged [kg], remaining [kg],
       balanceError [-], otherOutflow [kg/s], and with several patches one
       Q_\<patch\> [kg/s] column each;
     - steadyFlow.dat: key-value lines of the steady window (and of the
@@ -179,6 +197,24 @@ public:
         label nSamples;
     };
 
+    //- Trailing window of the steady-state stop
+    struct stopWindow
+    {
+        bool valid;         //!< enough flow and samples to judge
+        bool steady;        //!< thirds agree within the tolerance
+        scalar Q;           //!< slope of discharged mass vs time [kg/s]
+        scalar Q1;          //!< slope over the first third [kg/s]
+        scalar Q2;          //!< slope over the second third [kg/s]
+        scalar Q3;          //!< slope over the last third [kg/s]
+        scalar spread;      //!< (max - min of Q1, Q2, Q3)/Q
+        scalar halvesDiff;  //!< (Q 2nd half - Q 1st half)/Q
+        scalar QMean;       //!< mean of Q_i in the window [kg/s]
+        scalar QStd;        //!< standard deviation of Q_i [kg/s]
+        scalar tStart;
+        scalar tEnd;
+        label nSamples;
+    };
+
 
 private:
 
@@ -210,6 +246,41 @@ private:
 
         //- Width of the running mean, fraction of the flow period
         scalar steadyAveraging_;
+
+        //- Steady-state stop requested (sub-dictionary steadyStop)
+        bool stopEnabled_;
+
+        //- Relative tolerance on the steady Q
+        scalar stopTolerance_;
+
+        //- Minimum length of the trailing window [s]
+        scalar stopMinWindow_;
+
+        //- Window starts no earlier than this run's start time
+        bool stopRestartWindow_;
+
+        //- Start time of this run (not of the first run)
+        scalar runStartTime_;
+
+        //- The stop was triggered (the run ends after the next step)
+        bool stopped_;
+
+        //- Time at which the stop was decided [s]
+        scalar stopTime_;
+
+        //- Last evaluation of the trailing window
+        stopWindow lastStop_;
+
+        //- Names were given in the dictionary (otherwise the defaults
+        //  follow the registered fields: grainFraction, grainPhi0)
+        bool alphaGiven_;
+        bool alphaPhiGiven_;
+
+        //- Density is rhoP (solid fraction field) rather than phib*rhoP
+        bool solidFraction_;
+
+        //- Time index of the last row written
+        label lastWriteIndex_;
 
         //- Analytical model (optional)
         autoPtr<siloFlowModel> model_;
@@ -268,6 +339,18 @@ private:
 
         //- Steady window of the history
         steadyWindow findSteadyWindow() const;
+
+        //- Read the steadyStop sub-dictionary
+        void readStop(const dictionary& dict);
+
+        //- Trailing window of the history for the steady-state stop
+        stopWindow findStopWindow() const;
+
+        //- Evaluate the stop criterion after a write; stop if met
+        void checkStop();
+
+        //- Value as it reads back from the file (writePrecision digits)
+        scalar asWritten(const scalar v) const;
 
         //- Report the steady window (log, steadyFlow.dat, results)
         void reportSteady();

@@ -204,9 +204,168 @@ Foam::functionObjects::orificeMassFlow::findSteadyWindow() const
 }
 
 
+Foam::functionObjects::orificeMassFlow::stopWindow
+Foam::functionObjects::orificeMassFlow::findStopWindow() const
+{
+    stopWindow w{false, false, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+
+    const label n = tHist_.size();
+
+    // First sample considered: all, or this run's (a continued run whose
+    // conditions changed)
+    label i0 = 0;
+    if (stopRestartWindow_)
+    {
+        while (i0 < n && tHist_[i0] < runStartTime_ - SMALL)
+        {
+            ++i0;
+        }
+    }
+    if (n - i0 < 10)
+    {
+        return w;
+    }
+
+    scalar Qmax = 0;
+    for (label i = i0; i < n; ++i)
+    {
+        Qmax = max(Qmax, QHist_[i]);
+    }
+    if (Qmax <= 0)
+    {
+        return w;
+    }
+
+    // Start of the flow: the first sample above a quarter of max Q_i
+    label first = i0;
+    while (first < n && QHist_[first] <= 0.25*Qmax)
+    {
+        ++first;
+    }
+
+    // Window: the second half of the flow so far, at least minWindow
+    const scalar tFlow = tHist_[first];
+    const scalar tNow = tHist_[n - 1];
+    const scalar length = max(stopMinWindow_, 0.5*(tNow - tFlow));
+    const scalar tA = tNow - length;
+
+    if (tA < tFlow - SMALL)
+    {
+        return w;
+    }
+
+    // First sample at or after time t
+    auto from = [&](const scalar t, label i)
+    {
+        while (i < n && tHist_[i] < t)
+        {
+            ++i;
+        }
+        return i;
+    };
+
+    const label a = from(tA, first);
+    const label b1 = from(tA + length/3, a);
+    const label b2 = from(tA + 2*length/3, b1);
+    const label m = from(tA + 0.5*length, a);
+    const label b = n;
+
+    if (b1 - a < 5 || b2 - b1 < 5 || b - b2 < 5)
+    {
+        return w;
+    }
+
+    // Thirds rather than halves: a maximum of Q_i in the middle of the
+    // window gives equal halves (a draining tank did), not equal thirds
+    w.valid = true;
+    w.nSamples = b - a;
+    w.tStart = tHist_[a];
+    w.tEnd = tNow;
+    w.Q = slope(tHist_, mHist_, a, b);
+    w.Q1 = slope(tHist_, mHist_, a, b1);
+    w.Q2 = slope(tHist_, mHist_, b1, b2);
+    w.Q3 = slope(tHist_, mHist_, b2, b);
+    w.spread =
+        w.Q > VSMALL
+      ? (max(w.Q1, max(w.Q2, w.Q3)) - min(w.Q1, min(w.Q2, w.Q3)))/w.Q
+      : GREAT;
+    w.halvesDiff =
+        w.Q > VSMALL
+      ? (slope(tHist_, mHist_, m, b) - slope(tHist_, mHist_, a, m))/w.Q
+      : 0;
+    w.steady = w.Q > VSMALL && w.spread <= stopTolerance_;
+
+    scalar s = 0, s2 = 0;
+    for (label i = a; i < b; ++i)
+    {
+        s += QHist_[i];
+        s2 += sqr(QHist_[i]);
+    }
+    w.QMean = s/w.nSamples;
+    w.QStd = sqrt(max(s2/w.nSamples - sqr(w.QMean), scalar(0)));
+
+    return w;
+}
+
+
+void Foam::functionObjects::orificeMassFlow::checkStop()
+{
+    if (!stopEnabled_ || stopped_)
+    {
+        return;
+    }
+
+    lastStop_ = findStopWindow();
+
+    if (!lastStop_.valid || !lastStop_.steady)
+    {
+        return;
+    }
+
+    stopped_ = true;
+    stopTime_ = time_.value();
+
+    // The next time step is the last; it is written
+    time_.stopAt(Time::stopAtControls::saWriteNow);
+
+    Info<< type() << " " << name() << ": steady state at time "
+        << time_.timeName() << ": Q = " << lastStop_.Q
+        << " kg/s, thirds of the window " << lastStop_.tStart << " to "
+        << lastStop_.tEnd << " s differ by " << lastStop_.spread
+        << " <= tolerance " << stopTolerance_
+        << "; the run ends after the next time step, which is written"
+        << endl;
+
+    if (Pstream::master() && writeToFile())
+    {
+        file()
+            << "# Steady state at time = " << time_.timeName()
+            << ": Q = " << lastStop_.Q << " kg/s, thirds differ by "
+            << lastStop_.spread << " <= " << stopTolerance_
+            << "; stopping" << endl;
+    }
+}
+
+
 void Foam::functionObjects::orificeMassFlow::reportSteady()
 {
-    const steadyWindow w(findSteadyWindow());
+    // With a steady-state stop that fired, its trailing window is the
+    // steady window; otherwise the longest band of the whole history
+    const stopWindow sw(findStopWindow());
+    const bool useStop = stopEnabled_ && stopped_ && sw.valid;
+
+    steadyWindow w(findSteadyWindow());
+    if (useStop)
+    {
+        w.found = true;
+        w.Q = sw.Q;
+        w.QMean = sw.QMean;
+        w.QStd = sw.QStd;
+        w.halvesDiff = sw.halvesDiff;
+        w.tStart = sw.tStart;
+        w.tEnd = sw.tEnd;
+        w.nSamples = sw.nSamples;
+    }
 
     const bool haveModel = model_.valid();
     siloFlowModel::result r{};
@@ -218,6 +377,25 @@ void Foam::functionObjects::orificeMassFlow::reportSteady()
         (haveModel && w.found && r.Q > 0) ? (w.Q - r.Q)/r.Q : 0;
 
     Info<< type() << " " << name() << " steady discharge:" << nl;
+
+    if (stopEnabled_)
+    {
+        if (useStop)
+        {
+            Info<< "    steady stop     at " << stopTime_ << " s: Q known"
+                << " to " << stopTolerance_ << " (thirds differ by "
+                << sw.spread << ")" << nl;
+        }
+        else
+        {
+            Info<< "    steady stop     NOT reached by the end time "
+                << time_.timeName() << " s: the thirds of the last window"
+                << " (" << sw.tStart << " to " << sw.tEnd << " s) differ by "
+                << (sw.valid ? sw.spread : GREAT) << " > tolerance "
+                << stopTolerance_ << "; Q below is from the longest"
+                << " steady band and is not known to that tolerance" << nl;
+        }
+    }
 
     if (w.found)
     {
@@ -253,6 +431,11 @@ void Foam::functionObjects::orificeMassFlow::reportSteady()
     Info<< endl;
 
     setResult("steadyFound", label(w.found));
+    if (stopEnabled_)
+    {
+        setResult("steadyStop", label(useStop));
+        setResult("stopSpread", sw.valid ? sw.spread : GREAT);
+    }
     if (w.found)
     {
         setResult("Q", w.Q);
@@ -288,7 +471,27 @@ void Foam::functionObjects::orificeMassFlow::reportSteady()
         << " of the flow period within " << steadyTolerance_
         << " of the median Qi" << nl
         << "found           " << (w.found ? "yes" : "no") << nl
-        << "samples         " << tHist_.size() << nl;
+        << "samples         " << tHist_.size() << nl
+        << "method          "
+        << (useStop ? "steadyStop" : "longestBand")
+        << "  // steadyStop: trailing window of the stop" << nl;
+
+    if (stopEnabled_)
+    {
+        os  << "steadyStop      " << (useStop ? "yes" : "no")
+            << "  // yes: stopped at the steady state; no: ran to the end"
+            << " time without Q known to the tolerance" << nl
+            << "stopTolerance   " << stopTolerance_ << nl
+            << "stopMinWindow   " << stopMinWindow_ << "  // s" << nl
+            << "stopSpread      " << (sw.valid ? sw.spread : GREAT)
+            << "  // (max - min)/Q of the slopes of the thirds of the"
+            << " trailing window" << nl;
+        if (useStop)
+        {
+            os  << "stopTime        " << stopTime_ << "  // s" << nl;
+        }
+        os  << "endTime         " << time_.value() << "  // s" << nl;
+    }
 
     if (w.found)
     {
