@@ -486,6 +486,7 @@ Foam::functionObjects::orificeMassFlow::orificeMassFlow
     runStartTime_(runTime.value()),
     stopped_(false),
     stopTime_(0),
+    steadySince_(GREAT),
     lastStop_{false, false, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
     alphaGiven_(false),
     alphaPhiGiven_(false),

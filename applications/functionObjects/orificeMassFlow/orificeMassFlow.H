@@ -56,8 +56,9 @@ Description
     Steady-state stop (optional sub-dictionary steadyStop): after each row
     the trailing window (the second half of the flow so far, at least
     minWindow) is split in thirds; when the least-squares slopes of the
-    discharged mass over the thirds agree to the tolerance (relative to
-    the slope over the window), the run is ended (stopAt writeNow: the
+    discharged mass over the thirds (10 samples each at least) agree to
+    the tolerance (relative to the slope over the window) at every row
+    for a third of the window, the run is ended (stopAt writeNow: the
     next step is the last and is written) and the window's slope is the
     steady Q.  A run reaching endTime without that says so.
 
@@ -267,6 +268,10 @@ private:
 
         //- Time at which the stop was decided [s]
         scalar stopTime_;
+
+        //- Start of the current run of steady evaluations [s] (GREAT:
+        //  none); the stop needs a third of the window of them
+        scalar steadySince_;
 
         //- Last evaluation of the trailing window
         stopWindow lastStop_;

@@ -270,7 +270,8 @@ Foam::functionObjects::orificeMassFlow::findStopWindow() const
     const label m = from(tA + 0.5*length, a);
     const label b = n;
 
-    if (b1 - a < 5 || b2 - b1 < 5 || b - b2 < 5)
+    // At least 10 samples per third: fewer let noise agree by chance
+    if (b1 - a < 10 || b2 - b1 < 10 || b - b2 < 10)
     {
         return w;
     }
@@ -318,6 +319,17 @@ void Foam::functionObjects::orificeMassFlow::checkStop()
     lastStop_ = findStopWindow();
 
     if (!lastStop_.valid || !lastStop_.steady)
+    {
+        steadySince_ = GREAT;
+        return;
+    }
+
+    // The criterion must hold at every row over the last third of the
+    // window (a single agreement can be chance: a 3D run at 20 samples
+    // agreed to 0.5 % at one row and to 1.1 % one step later)
+    const scalar tNow = tHist_.last();
+    steadySince_ = min(steadySince_, tNow);
+    if (tNow - steadySince_ < (lastStop_.tEnd - lastStop_.tStart)/3)
     {
         return;
     }
