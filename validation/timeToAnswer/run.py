@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""Time to answer (issue 12): Q error against solver CPU for the Courant
+limit (maxCo = maxAlphaCo 0.2 / 0.5 / 1), the steady-state stop of
+orificeMassFlow and cheaper pore-pressure settings, on copies of the
+tutorials (the tutorials themselves are not changed).
+
+    validation/timeToAnswer/run.py [NAME ...]     # default: all runs
+    validation/timeToAnswer/run.py -list
+    validation/timeToAnswer/run.py -collect       # rebuild results.csv
+
+Runs go to run/timeToAnswer/<name> (git-ignored); rows are merged into
+validation/timeToAnswer/results.csv; post.py draws the chart.
+"""
+import os, re, sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.dirname(os.path.dirname(here))
+sys.path.insert(0, os.path.join(top, "validation", "lib"))
+from tutorialRuns import run_tutorial, merge_csv  # noqa: E402
+
+RUN = os.path.join(top, "run", "timeToAnswer")
+AXI = os.path.join(top, "tutorials", "cylinderBottomDisk", "axi")
+T3D = os.path.join(top, "tutorials", "cylinderBottomDisk", "3D")
+
+# Today's pf solve is the tutorials' line; "fast" is the proposed one:
+# GAMG, loose non-final Picard iterations, a tight pfFinal, one Picard
+# iteration accepted when K has changed by < ForchheimerTolerance.
+PF_FAST = ("pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; }\n"
+           "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }")
+
+
+def edits(co=None, stop=None, pf=None, gas=None, ftol=None, minIter=None):
+    e = []
+    if co is not None:
+        e += [("system/controlDict", r"^maxCo\s+.*;", f"maxCo           {co};"),
+              ("system/controlDict", r"^maxAlphaCo\s+.*;", f"maxAlphaCo      {co};")]
+    if stop is not None:
+        tol, win = stop
+        e += [("system/controlDict", r"^(\s+)writePrecision  10;",
+               r"\1writePrecision  10;\n\1steadyStop { tolerance %g; minWindow %g; }"
+               % (tol, win))]
+    if pf == "fast":
+        e += [("system/fvSolution", r"^\s*pf \{.*\}", "    " + PF_FAST)]
+    elif pf is not None:
+        e += [("system/fvSolution", r"^\s*pf \{.*\}", "    " + pf)]
+    if gas is not None:
+        e += [("constant/gasProperties", r"^gasModel\s+\w+;", f"gasModel {gas};")]
+    if ftol is not None:
+        e += [("constant/gasProperties", r"^ForchheimerTolerance\s+.*;",
+               f"ForchheimerTolerance {ftol};")]
+    if minIter is not None:
+        e += [("constant/gasProperties", r"^(ForchheimerTolerance\s+.*;)",
+               r"\1" + f"\nminForchheimerIter {minIter};")]
+    return e
+
+
+STOP = (0.005, 0.02)   # steadyStop: tolerance 0.5 %, minimum window 20 ms
+NEW = dict(pf="fast", ftol=1e-4, minIter=1)
+
+# name: (tutorial, Allrun args, edits, description)
+RUNS = {
+    # axi main job: reference = today's settings, fixed end 0.2 s
+    "axi_ref":        (AXI, [], edits(), "today: maxCo 0.2, PCG pf, end 0.2 s"),
+    # pore-pressure solve at fixed end 0.1 s (gas cost against dry)
+    "axi_dry_01":     (AXI, ["-endTime", "0.1"], edits(gas="none"), "dry, end 0.1 s"),
+    "axi_darcy_01":   (AXI, ["-endTime", "0.1"], edits(gas="Darcy"), "Darcy today, end 0.1 s"),
+    "axi_darcyNew_01": (AXI, ["-endTime", "0.1"], edits(gas="Darcy", **NEW), "Darcy new pf, end 0.1 s"),
+    "axi_forch_01":   (AXI, ["-endTime", "0.1"], edits(), "Forchheimer today, end 0.1 s"),
+    "axi_forchGAMG_01": (AXI, ["-endTime", "0.1"],
+                         edits(pf="pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }"),
+                         "Forchheimer, GAMG pf only, end 0.1 s"),
+    "axi_forchNew_01": (AXI, ["-endTime", "0.1"], edits(**NEW), "Forchheimer new pf, end 0.1 s"),
+    # Courant limit, fixed end 0.2 s, new pf
+    "axi_co05_full":  (AXI, [], edits(co=0.5, **NEW), "maxCo 0.5, new pf, end 0.2 s"),
+    "axi_co1_full":   (AXI, [], edits(co=1, **NEW), "maxCo 1, new pf, end 0.2 s"),
+    # steady-state stop (end time 0.2 s at most), new pf
+    "axi_co02_stop":  (AXI, [], edits(co=0.2, stop=STOP, **NEW), "maxCo 0.2, new pf, stop 0.5 %"),
+    "axi_co05_stop":  (AXI, [], edits(co=0.5, stop=STOP, **NEW), "maxCo 0.5, new pf, stop 0.5 %"),
+    "axi_co1_stop":   (AXI, [], edits(co=1, stop=STOP, **NEW), "maxCo 1, new pf, stop 0.5 %"),
+    "axi_co1_stopOld": (AXI, [], edits(co=1, stop=STOP), "maxCo 1, today's pf, stop 0.5 %"),
+    # 3D row 1 (dx 4 / refine 2 mm)
+    "3D_ref":         (T3D, [], edits(), "today: maxCo 0.2, PCG pf, end 0.2 s"),
+    "3D_co05_stop":   (T3D, [], edits(co=0.5, stop=STOP, **NEW), "maxCo 0.5, new pf, stop 0.5 %"),
+    "3D_co1_stop":    (T3D, [], edits(co=1, stop=STOP, **NEW), "maxCo 1, new pf, stop 0.5 %"),
+}
+
+KEYS = ["name", "case", "what", "rc", "cells", "steps", "cpu", "wall",
+        "endTime", "steadyStop", "stopTime", "stopSpread", "found", "Q",
+        "QHalvesDiff", "QModel", "pfSolves", "pfIters", "picard"]
+
+
+def extra(case):
+    """steadyFlow.dat stop entries and pf solve counts from the log."""
+    res = {}
+    sf = os.path.join(case, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
+    if os.path.exists(sf):
+        kv = dict(l.split()[:2] for l in open(sf)
+                  if l.strip() and not l.startswith("#"))
+        for k in ("steadyStop", "stopTime", "stopSpread", "endTime"):
+            res[k] = kv.get(k, "")
+    log = os.path.join(case, "log.granularDarcyFoam")
+    if os.path.exists(log):
+        txt = open(log).read()
+        its = [int(x) for x in re.findall(r"Solving for pf,.*No Iterations (\d+)", txt)]
+        res["pfSolves"] = len(its)
+        res["pfIters"] = sum(its)
+        pic = [int(x) for x in re.findall(r"Forchheimer\): (\d+) Picard", txt)]
+        res["picard"] = round(sum(pic)/len(pic), 2) if pic else ""
+        if not res.get("endTime"):
+            t = re.findall(r"^Time = ([0-9.e+-]+)", txt, flags=re.M)
+            res["endTime"] = t[-1] if t else ""
+    return res
+
+
+def collect(out):
+    """Rows of every finished run directory (two run.py may run at once:
+    the CSV is rebuilt from the directories, not merged)."""
+    rows = []
+    for n, (src, args, ed, what) in RUNS.items():
+        case = os.path.join(RUN, n)
+        log = os.path.join(case, "log.granularDarcyFoam")
+        if not os.path.exists(log) or "\nEnd\n" not in open(log).read():
+            continue
+        r = dict(name=n, case=os.path.relpath(src, top), what=what)
+        txt = open(log).read()
+        r["steps"] = len(re.findall(r"^Time = ", txt, flags=re.M))
+        m = re.findall(r"ExecutionTime = ([0-9.]+) s  ClockTime = ([0-9.]+) s", txt)
+        r["cpu"], r["wall"] = m[-1] if m else ("", "")
+        sf = os.path.join(case, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
+        if os.path.exists(sf):
+            kv = dict(l.split()[:2] for l in open(sf)
+                      if l.strip() and not l.startswith("#"))
+            for k in ("found", "Q", "QHalvesDiff", "QModel"):
+                r[k] = kv.get(k, "")
+        cm = os.path.join(case, "log.siloMesh.checkMesh")
+        if os.path.exists(cm):
+            mm = re.search(r"cells:\s+(\d+)", open(cm).read())
+            r["cells"] = mm.group(1) if mm else ""
+        r["rc"] = 0
+        r.update(extra(case))
+        rows.append(r)
+    merge_csv(out, rows, KEYS)
+
+
+def main(argv):
+    out = os.path.join(here, "results.csv")
+    if argv[:1] == ["-list"]:
+        for k, v in RUNS.items():
+            print(f"{k:18s} {v[3]}")
+        return
+    if argv[:1] == ["-collect"]:
+        collect(out)
+        return
+    names = argv or list(RUNS)
+    for n in names:
+        src, args, ed, what = RUNS[n]
+        case = os.path.join(RUN, n)
+        run_tutorial(src, case, ed, args,
+                     dict(name=n, case=os.path.relpath(src, top), what=what))
+        collect(out)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
