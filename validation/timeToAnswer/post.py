@@ -62,9 +62,10 @@ if dry:
     cd, sd = f(dry, "cpu"), f(dry, "steps")
     base = {"axi_darcy_01": "axi_darcy_01", "axi_darcyNew_01": "axi_darcy_01",
             "axi_forch_01": "axi_forch_01", "axi_forchGAMG_01": "axi_forch_01",
-            "axi_forchNew_01": "axi_forch_01", "axi_dry_01": "axi_dry_01"}
+            "axi_forchNew_01": "axi_forch_01", "axi_forchNew3_01": "axi_forch_01",
+            "axi_dry_01": "axi_dry_01"}
     for n in ("axi_dry_01", "axi_darcy_01", "axi_darcyNew_01", "axi_forch_01",
-              "axi_forchGAMG_01", "axi_forchNew_01"):
+              "axi_forchGAMG_01", "axi_forchNew_01", "axi_forchNew3_01"):
         if n not in rows:
             continue
         r = rows[n]

@@ -70,6 +70,8 @@ RUNS = {
                          edits(pf="pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }"),
                          "Forchheimer, GAMG pf only, end 0.1 s"),
     "axi_forchNew_01": (AXI, ["-endTime", "0.1"], edits(**NEW), "Forchheimer new pf, end 0.1 s"),
+    "axi_forchNew3_01": (AXI, ["-endTime", "0.1"], edits(pf="fast", ftol=1e-3, minIter=1),
+                         "Forchheimer new pf, ForchheimerTolerance 1e-3, end 0.1 s"),
     # Courant limit, fixed end 0.2 s, new pf
     "axi_co05_full":  (AXI, [], edits(co=0.5, **NEW), "maxCo 0.5, new pf, end 0.2 s"),
     "axi_co1_full":   (AXI, [], edits(co=1, **NEW), "maxCo 1, new pf, end 0.2 s"),
@@ -80,6 +82,7 @@ RUNS = {
     "axi_co1_stopOld": (AXI, [], edits(co=1, stop=STOP), "maxCo 1, today's pf, stop 0.5 %"),
     # 3D row 1 (dx 4 / refine 2 mm)
     "3D_ref":         (T3D, [], edits(), "today: maxCo 0.2, PCG pf, end 0.2 s"),
+    "3D_co02_stop":   (T3D, [], edits(co=0.2, stop=STOP, **NEW), "maxCo 0.2, new pf, stop 0.5 %"),
     "3D_co05_stop":   (T3D, [], edits(co=0.5, stop=STOP, **NEW), "maxCo 0.5, new pf, stop 0.5 %"),
     "3D_co1_stop":    (T3D, [], edits(co=1, stop=STOP, **NEW), "maxCo 1, new pf, stop 0.5 %"),
 }

@@ -1,0 +1,48 @@
+#!/bin/bash
+# Pore-pressure cost against dry on the validation/gasCost silo (the
+# tests/silo2D case, 1000 cells, d = 538 um, Qair 5e-6 m3/s through the
+# 1 mm slice, 0.2 s), today's pf solve against the proposed one, run one
+# after the other in one session.  Writes gasCost2D.csv.
+#   new pf: pf GAMG relTol 0.05 (non-final Picard iterations), pfFinal
+#   GAMG tolerance 1e-10 relTol 0, ForchheimerTolerance 1e-4,
+#   minForchheimerIter 1 (needs the pfEqn.H of issue 12); new3: the same
+#   with ForchheimerTolerance 1e-3
+here=$(cd "${0%/*}" && pwd)
+top=$(cd "$here/../.." && pwd)
+[ -n "${WM_PROJECT_DIR:-}" ] || . "$top/etc/bashrc"
+runs=$top/run/timeToAnswer/gasCost2D
+rm -rf "$runs"; mkdir -p "$runs"
+out=$here/gasCost2D.csv
+echo "name,gasModel,pf,steps,cpu_s,Q_kg_s_m,pf_solves,pf_iterations,picard_mean" > "$out"
+for v in none:today Darcy:today Forchheimer:today Darcy:new Forchheimer:new Forchheimer:new3
+do
+    m=${v%%:*}; pf=${v#*:}
+    c=$runs/${m}_$pf
+    cp -r "$top/tests/silo2D/case" "$c"
+    cd "$c" || exit 1
+    cp -r 0.orig 0
+    sed -i "s/gasModel none;/gasModel $m;/" constant/gasProperties
+    sed -i "s/^d 0.5e-3;/d 538e-6;/" constant/granularProperties
+    sed -i "s/Qair constant 0;/Qair constant 5e-6;/" 0/pf
+    if [ "$pf" != today ]
+    then
+        sed -i 's/^ *pf {.*}/    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; }\n    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }/' system/fvSolution
+        ftol=1e-4; [ "$pf" = new3 ] && ftol=1e-3
+        printf 'ForchheimerTolerance %s;\nminForchheimerIter 1;\n' $ftol >> constant/gasProperties
+    fi
+    blockMesh > log.blockMesh 2>&1; setFields > log.setFields 2>&1
+    granularDarcyFoam > log.granularDarcyFoam 2>&1
+    /usr/bin/python3 - "${m}_$pf" "$m" "$pf" >> "$out" <<'PY'
+import re, sys
+n, m, pf = sys.argv[1:4]
+log = open("log.granularDarcyFoam").read()
+steps = len(re.findall(r"^Time = ", log, flags=re.M))
+cpu = float(re.findall(r"ExecutionTime = ([0-9.e+-]+) s", log)[-1])
+Q = [l.split()[1] for l in open("postProcessing/discharge/0/steadyFlow.dat") if l.startswith("Q ")][0]
+its = [int(x) for x in re.findall(r"Solving for pf,.*No Iterations (\d+)", log)]
+pic = [int(x) for x in re.findall(r"Forchheimer\): ([0-9]+) Picard", log)]
+print(f"{n},{m},{pf},{steps},{cpu:.2f},{Q},{len(its)},{sum(its)},{sum(pic)/len(pic) if pic else ''}")
+PY
+    cd "$here" || exit 1
+done
+cat "$out"
