@@ -51,4 +51,8 @@ def describe(par):
     s += ", d %g um, Q_air %g L/min, %s, %s" % (
         round(1e6 * par["d"], 1), round(par["Qair"] * 6e4, 3),
         par["gasModel"], par["variant"])
+    if par.get("dilatancyModel", "none") != "none":
+        s += ", dilatancy %s" % par["dilatancyModel"]
+    if par.get("top") == "open":
+        s += ", open top"
     return s
