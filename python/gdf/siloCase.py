@@ -48,8 +48,8 @@ Material and gas, SI units
   -etaMax <Pa s>        viscosity cap [100 rho_b sqrt(g L^3), rounded]
   -muW <->              wall friction (quasi2D, -frontAndBack walls) [0.1]
   -dilatancy <name>     dilatancyModel in granularProperties [none]
-  -dilatancyCoeffs '<k v; ...>'  entries of its <name>Coeffs [the model's
-                        defaults], e.g. 'K 4; phiMin 0.3;'
+  -dilatancyCoeffs <k=v,...>  entries of its <name>Coeffs [the model's
+                        defaults], e.g. K=4,phiMin=0.3 (or 'K 4; phiMin 0.3;')
   -top inject|open      top boundary of the gas: air injected at -Qair (0:
                         closed), or open to the atmosphere (p_f = 0) [inject]
   -silo <preset>        Table I preset of the analytical block [nearest]
@@ -58,6 +58,7 @@ Material and gas, SI units
 Run control
   -fill <mm>            fill height                          [0.8 H]
   -endTime <s>          [0.2]       -writeInterval <s>   [endTime/4]
+  -maxCo <->            Courant limit of U and alpha         [0.2]
   -case <dir>           case directory (created)             [.]
   -clean                remove the results of an earlier run in the case
                         (time directories, processor*, postProcessing);
@@ -80,6 +81,7 @@ CASE_OPTS = {  # name: (type, default)
     "Qair": (float, 0.0), "gasModel": (str, "Forchheimer"),
     "muW": (float, 0.1), "dilatancy": (str, "none"), "silo": (str, None),
     "dilatancyCoeffs": (str, ""), "top": (str, "inject"),
+    "maxCo": (float, 0.2),
     "fill": (float, None), "endTime": (float, 0.2),
     "writeInterval": (float, None), "case": (str, "."),
     "rhoF": (float, 1.2), "etaF": (float, 1.8e-5), "etaMax": (float, None),
@@ -175,6 +177,8 @@ def derive(c, meshargs):
     if c["dilatancyCoeffs"] and c["dilatancy"] == "none":
         raise CaseError("-dilatancyCoeffs without -dilatancy: dilatancyModel "
                         "none has no coefficients")
+    if not 0 < c["maxCo"] <= 2:
+        raise CaseError("-maxCo %g: valid range (0, 2]" % c["maxCo"])
     if c["Qair"] < 0:
         raise CaseError("-Qair %g: must be >= 0" % c["Qair"])
     if c["muW"] < 0:
@@ -250,6 +254,7 @@ def derive(c, meshargs):
         else float(round(100 * rhob * math.sqrt(G * L ** 3))),
         "etaMin": float("%.1g" % (rhob * d * math.sqrt(G * d))),
         "scale": scale, "fill": fill, "endTime": c["endTime"],
+        "maxCo": c["maxCo"],
         "writeInterval": wi, "orificeCentre": centre,
         "orificeRadius": D / 2, "probeStart": probe[0], "probeEnd": probe[1],
         "probePoints": probe[2], "analytical": analytical,
@@ -329,6 +334,20 @@ def run(cmd, log, case):
         raise CaseError("%s failed, see %s/%s" % (cmd[0], case, log))
 
 
+def coeffs_text(spec):
+    """'K=4,b=0.31' (no spaces: safe through the tutorials' Allrun) or
+    'K 4; b 0.31;' -> 'K 4; b 0.31;'"""
+    if "=" not in spec:
+        return spec
+    out = []
+    for kv in spec.split(","):
+        k, _, v = kv.partition("=")
+        if not k or not v:
+            raise CaseError("-dilatancyCoeffs %s: expected key=value,..." % spec)
+        out.append("%s %s;" % (k.strip(), v.strip()))
+    return " ".join(out)
+
+
 def write_case(case, par, cmdline):
     """Copy the template tree and write system/siloParameters."""
     for d in ("0", "0.orig"):
@@ -339,17 +358,22 @@ def write_case(case, par, cmdline):
         os.makedirs(dest, exist_ok=True)
         for f in files:
             if f == "README.md" or \
-                    (f == "poreGasDiagnostics" and par["gasModel"] == "none"):
+                    (f == "poreGasDiagnostics" and par["gasModel"] == "none") \
+                    or (f == "dilatancyDiagnostics"
+                        and par["dilatancyModel"] == "none"):
                 continue
             shutil.copyfile(os.path.join(root, f), os.path.join(dest, f))
-    stale = os.path.join(case, "system", "poreGasDiagnostics")
-    if par["gasModel"] == "none" and os.path.exists(stale):
-        os.remove(stale)
+    for name, off in (("poreGasDiagnostics", par["gasModel"] == "none"),
+                      ("dilatancyDiagnostics",
+                       par["dilatancyModel"] == "none")):
+        stale = os.path.join(case, "system", name)
+        if off and os.path.exists(stale):
+            os.remove(stale)
     if par["dilatancyCoeffs"]:
         with open(os.path.join(case, "constant", "granularProperties"),
                   "a") as f:
             f.write("%sCoeffs { %s }\n" % (par["dilatancyModel"],
-                                            par["dilatancyCoeffs"]))
+                                            coeffs_text(par["dilatancyCoeffs"])))
     if par["top"] == "open":
         pf = os.path.join(case, "0.orig", "pf")
         txt = open(pf).read()

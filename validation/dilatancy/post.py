@@ -63,7 +63,8 @@ for r in rows:
                    f"{r['dilatancy']} {r['coeffs']} | failed (rc {r.get('rc')}) | | | | |")
         continue
     model = r["Q0Model"] if r["top"] == "open" else r["QModel"]
-    reg = steady(os.path.join(runs, r["name"]), "regionFlow")
+    reg = (steady(os.path.join(runs, r["name"]), "orificeRegionFlux")
+           or steady(os.path.join(runs, r["name"]), "regionFlow"))
     phio = f"{float(r['Q'])/(RHO_P*float(reg['Q'])):.3f}" if reg.get("Q") else ""
     out.append(f"| {r['name']} | {r['top']} | {r['Qair_lpm']} | {float(r['d'])*1e6:.0f} | "
                f"{r['dilatancy']} {r['coeffs']} | {1e3*float(r['Q']):.2f} | {1e3*float(model):.2f} | "

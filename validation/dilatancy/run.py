@@ -19,7 +19,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
 JOBS runs at a time (default 2); ONLY=name,name picks runs.  Writes results.csv; post.py tabulates
 and plots.  Every run's case stays in runs/NAME (git-ignored).
 """
-import os, re, sys
+import os, sys
 from concurrent.futures import ThreadPoolExecutor
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "lib"))
@@ -41,52 +41,28 @@ TUT = {
 
 
 def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
-        endTime=0.08, args=()):
-    """One run: tutorial of row, Q_air [L/min], grain size d, top 'inject'
-    (airInjectionPressure at Q_air, 0 = closed) or 'open' (p_f = 0),
-    dilatancy on/off with PailhaPouliquenCoeffs entries coeffs."""
+        endTime=0.08, args=(), maxCo=None):
+    """One run: the tutorial of row through siloCase's options (the
+    tutorial's whole case comes from siloCase): Q_air [L/min], grain size
+    d, top 'inject' (airInjectionPressure at Q_air, 0 = closed) or 'open'
+    (p_f = 0), dilatancy on/off with PailhaPouliquenCoeffs entries coeffs,
+    Courant limit maxCo."""
     src, d0, q0, extra = TUT[row]
     d = d or d0
     q = qlpm/6e4
     c = dict(K=K_CAL)
     c.update(coeffs or {})
-    edits = [("constant/granularProperties", r"^d\s+[0-9.e-]+;", f"d {d};"),
-             ("system/controlDict", r"d\s+538e-6;", f"d {d};"),
-             ("system/controlDict", r"Qair\s+[0-9.e-]+;",
-              f"Qair {q if top_bc == 'inject' else 0};")]
-    if maxCo:
-        edits += [("system/controlDict", r"^maxCo\s+[0-9.]+;", f"maxCo {maxCo};"),
-                  ("system/controlDict", r"^maxAlphaCo\s+[0-9.]+;", f"maxAlphaCo {maxCo};")]
-    if top_bc == "inject":
-        edits.append(("0.orig/pf", r"Qair\s+constant\s+[0-9.e-]+;",
-                      f"Qair constant {q};"))
-    else:
-        edits.append(("0.orig/pf", r"top\s*\{[^}]*\}",
-                      "top { type fixedValue; value uniform 0; }"))
+    silo = ["-d", d, "-top", top_bc, "-Qair", q if top_bc == "inject" else 0,
+            "-dilatancy", "PailhaPouliquen" if dil else "none"]
     if dil:
-        cs = " ".join(f"{k} {v};" for k, v in c.items())
-        edits += [("constant/granularProperties", r"\Z",
-                   f"\ndilatancyModel PailhaPouliquen;\n"
-                   f"PailhaPouliquenCoeffs {{ {cs} }}\n"),
-                  ("system/fvSolution", r"^\s*alpha\.grains\s*\{",
-                   '    "(alpha.grains|grainFraction)" {'),
-                  ("system/controlDict", r"(type\s+orificeMassFlow;)",
-                   r"\1\n        alpha grainFraction; alphaPhi grainPhi0;"
-                   r" rho 2500;")]
-        # the orifice flux of the granular region [m3/s]: phi_o = Q/(rhoP Q_region)
-        m = re.search(r"^\s*scale\s+([0-9.e+-]+);",
-                      open(os.path.join(tuts, src, "system/controlDict")).read(), re.M)
-        edits.append(("system/controlDict", r"^functions\s*\{",
-                      "functions\n{\n    regionFlow\n    {\n"
-                      "        type orificeMassFlow; libs (\"libgranularFunctionObjects.so\");\n"
-                      "        patches (orifice); alpha alpha.grains; alphaPhi alphaPhi0.grains;\n"
-                      f"        rho 1; scale {m.group(1) if m else 1}; log false;\n"
-                      "        writeControl timeStep; writeInterval 1;\n    }"))
+        silo += ["-dilatancyCoeffs", ",".join(f"{k}={v}" for k, v in c.items())]
+    if maxCo:
+        silo += ["-maxCo", maxCo]
     info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc, maxCo=maxCo or "",
                 dilatancy="PailhaPouliquen" if dil else "none",
                 coeffs=" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
     return run_tutorial(os.path.join(tuts, src), os.path.join(runs, name),
-                        edits, ["-endTime", str(endTime)] + list(args), info)
+                        silo, ["-endTime", str(endTime)] + list(args), info)
 
 
 if not os.environ.get("WM_PROJECT_DIR"):
