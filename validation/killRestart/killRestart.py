@@ -36,7 +36,7 @@ def sh(cmd, cwd, log):
 
 
 def steadyQ(case):
-    f = os.path.join(case, "postProcessing/discharge/0/steadyFlow.dat")
+    f = os.path.join(case, "postProcessing/orificeMassFlow/0/steadyFlow.dat")
     d = {}
     for l in open(f):
         if l.startswith("#") or not l.strip():
