@@ -29,6 +29,20 @@ def steady(case, fo):
     return dict(l.split()[:2] for l in open(f) if l.strip() and not l.startswith("#"))
 
 
+def qi_spread(case):
+    """Step-to-step noise of Q_i over orificeMassFlow's steady window:
+    std(Q_i^n+1 - Q_i^n)/(sqrt(2) mean), blind to a slow trend; above
+    ~2 % the imposed dilation oscillates from step to step and Q is biased"""
+    f = os.path.join(case, "postProcessing", "orificeMassFlow", "0", "orificeMassFlow.dat")
+    kv = steady(case, "orificeMassFlow")
+    if not os.path.exists(f) or "tStart" not in kv:
+        return None
+    a = np.loadtxt(f, comments="#")
+    t0, t1 = float(kv["tStart"]), float(kv.get("tEnd", a[-1, 0]))
+    q = a[(a[:, 0] >= t0) & (a[:, 0] <= t1), 1]
+    return np.std(np.diff(q))/(np.sqrt(2)*q.mean()) if len(q) > 5 else None
+
+
 def axis_slopes(case, surface_margin=0.01):
     """Far and near dpf/dz on the axis at the latest sample: far = least
     squares over 30 mm < z < free surface - 10 mm, near = slope through
@@ -55,20 +69,25 @@ out = ["# validation/dilatancy: tables (post.py)\n"]
 out.append("Q against the paper's fitted model: Eq. (1) (Q0) for an open top, Eq. (23) "
            "otherwise. phi_o = Q/(rho_p Q_region) is the flux-weighted packing at the orifice; "
            "Eq. (2) with Table I row 1 gives 0.41 for D 10 mm, d 538 um (0.49 without xi_phi).\n")
-out.append("| run | top | Q_air [L/min] | d [um] | dilatancy | Q [g/s] | model [g/s] | Q/model - 1 | phi_o | CPU [s] |")
-out.append("|---|---|---|---|---|---|---|---|---|---|")
+out.append("Q_i noise: std of the step-to-step change of Q_i over the steady window, "
+           "over sqrt(2) times its mean; above 2 % the imposed dilation oscillates from "
+           "step to step (marked **noisy**) and Q is biased.\n")
+out.append("| run | top | Q_air [L/min] | d [um] | dilatancy | Q [g/s] | model [g/s] | Q/model - 1 | phi_o | Q_i noise | CPU [s] |")
+out.append("|---|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
     if r.get("rc") != "0" or not r.get("Q"):
         out.append(f"| {r['name']} | {r['top']} | {r['Qair_lpm']} | {float(r['d'])*1e6:.0f} | "
-                   f"{r['dilatancy']} {r['coeffs']} | failed (rc {r.get('rc')}) | | | | |")
+                   f"{r['dilatancy']} {r['coeffs']} | failed (rc {r.get('rc')}) | | | | | |")
         continue
     model = r["Q0Model"] if r["top"] == "open" else r["QModel"]
     reg = (steady(os.path.join(runs, r["name"]), "orificeRegionFlux")
            or steady(os.path.join(runs, r["name"]), "regionFlow"))
     phio = f"{float(r['Q'])/(RHO_P*float(reg['Q'])):.3f}" if reg.get("Q") else ""
+    sp = qi_spread(os.path.join(runs, r["name"]))
+    spread = "" if sp is None else (f"{100*sp:.1f} %" + (" **noisy**" if sp > 0.02 else ""))
     out.append(f"| {r['name']} | {r['top']} | {r['Qair_lpm']} | {float(r['d'])*1e6:.0f} | "
                f"{r['dilatancy']} {r['coeffs']} | {1e3*float(r['Q']):.2f} | {1e3*float(model):.2f} | "
-               f"{pct(r['Q'], model):+.1f} % | {phio} | {r['cpu']} |")
+               f"{pct(r['Q'], model):+.1f} % | {phio} | {spread} | {r['cpu']} |")
 
 # Fig. 3(b)
 out.append("\n## Pore pressure on the axis (Fig. 3b: 3856 Pa/m far, about 58010 Pa/m near)\n")
@@ -77,7 +96,7 @@ out.append("Far: least-squares slope of pf(z) over 30 mm < z < free surface - 10
 out.append("| run | t [s] | far [Pa/m] | vs 3856 | near [Pa/m] | vs 58010 | near/far |")
 out.append("|---|---|---|---|---|---|---|")
 plt.figure(figsize=(6.4, 4.4))
-for name in ("row1-q12", "none-row1-q12", "sens-K-row1-q12"):
+for name in ("row1-q12", "tau3-row1-q12"):
     s = axis_slopes(os.path.join(runs, name))
     if not s:
         continue

@@ -14,6 +14,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   rows   : rows 2-5 at 12 L/min (boxes also at their tutorial 2 L/min),
            default tutorial meshes, and row 1 in 3D
   gas    : row 1 at 24 L/min without the pore-gas source, and with tau 3 ms
+  tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
 
 JOBS runs at a time (default 2); ONLY=name,name picks runs.  Writes results.csv; post.py tabulates
@@ -103,6 +104,19 @@ if "gas" in want:
                      coeffs=dict(poreGasSource="no")))
     jobs.append(dict(name="gas-q24-tau3e-3", row="row1", qlpm=24,
                      coeffs=dict(dilatationRelaxationTime=3e-3)))
+if "tau3" in want:
+    # the row 1 points and rows 2-3 with the lag tau = 3 ms
+    t3 = dict(dilatationRelaxationTime=3e-3)
+    for tag, q, d, tb in [("open", 0, None, "open"), ("closed", 0, None, "inject"),
+                          ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
+                          ("d190-q12", 12, 190e-6, "inject"),
+                          ("d1129-q12", 12, 1129e-6, "inject")]:
+        jobs.append(dict(name=f"tau3-row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb,
+                         coeffs=t3, endTime=0.16 if tb == "open" else 0.12))
+    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
+        jobs.append(dict(name=f"tau3-{r}-q12", row=r, qlpm=12, coeffs=t3))
+    for r in ("row4", "row5"):
+        jobs.append(dict(name=f"tau3-{r}-q2", row=r, qlpm=2, coeffs=t3))
 if "sens" in want:
     for k, v in (("phiMin", 0.25), ("phiMin", 0.35), ("b", 0.2), ("b", 0.5),
                  ("dilatationRelaxationTime", 5e-4),

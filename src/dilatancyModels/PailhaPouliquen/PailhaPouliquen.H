@@ -55,7 +55,7 @@ Usage
         phiMin      0.3;    // floor of phi and phi_eq
         phiMax      0.64;   // ceiling of phi (random close packing)
         tanPsiMax   0.4;    // clip of tan(psi)
-        dilatationRelaxationTime 1e-3;  // lag of the imposed dilation [s]
+        dilatationRelaxationTime 3e-3;  // lag of the imposed dilation [s]
     }
     \endverbatim
 
@@ -66,7 +66,7 @@ Usage
         phiMin    | floor of phi and phi_eq, in (0, phib]     | no       | 0.3
         phiMax    | ceiling of phi, in [phib, 1)              | no       | max(0.64, phib)
         tanPsiMax | clip of the dilatancy angle, (0, 1]       | no       | 0.4
-        dilatationRelaxationTime | lag of the imposed dilation [s] (numerical; well below the shear time 1/gammaDot) | no | 1e-3
+        dilatationRelaxationTime | lag of the imposed dilation [s] (numerical: 1 ms leaves Q_i oscillating step to step in most silos, 3 ms does not; validation/dilatancy) | no | 3e-3
     \endtable
 
     Sources: K of order 1-5 (Pailha and Pouliquen 2009 fitted K = 4.09 to

@@ -51,7 +51,7 @@ Foam::dilatancyModel::dilatancyModel
         coeffs_.name() = dict.name() + '/' + type + "Coeffs";
     }
     relaxationTime_ = checkedEntries::getOrDefault(coeffs_,
-        "dilatationRelaxationTime", dimTime, 1e-3,
+        "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
 

@@ -171,7 +171,7 @@ public:
             scalar phib() const { return phib_; }
 
             //- Time constant of the lag with which the solver imposes the
-            //  dilation rate (dilatationRelaxationTime, default 1e-3 s)
+            //  dilation rate (dilatationRelaxationTime, default 3e-3 s)
             scalar relaxationTime() const { return relaxationTime_; }
 
             //- Does the dilation draw gas in (div(K grad p_f) = div(u_p))?

@@ -76,7 +76,7 @@ int main()
             m->packing(0.7, 1.0), 0.64, 1e-15);
         close("packing = phib where alpha < 1e-3", m->packing(0, 1e-4), 0.6,
             1e-15);
-        close("default relaxation time 1e-3 s", m->relaxationTime(), 1e-3,
+        close("default relaxation time 3e-3 s", m->relaxationTime(), 3e-3,
             1e-15);
 
         // Relaxation D phi/Dt = -phi S towards phi_eq(I = 1), explicit in
