@@ -128,7 +128,8 @@
     // The grain against the silo and the orifice.  Widths are measured in
     // the solved directions; in an axisymmetric wedge the radial extent is
     // a radius and counts twice.
-    const Vector<label>& solD = mesh.solutionD();
+    // geometricD: a wedge's tangential direction is solved but has no extent
+    const Vector<label>& solD = mesh.geometricD();
     vector axis(Zero);
     bool wedge = false;
     forAll(mesh.boundaryMesh(), patchi)
