@@ -122,22 +122,22 @@ try:
                          capture_output=True, text=True, check=True).stdout
     a = np.array([[float(x) for x in l.split(",")] for l in txt.splitlines()
                   if l and l[0].isdigit()])
-except Exception:
+except Exception as err:
+    print("post.py: no Eq. (23) curve (source etc/bashrc for siloFlowRate):", err)
     a = None
 plt.figure(figsize=(6.4, 4.4))
 if a is not None:
     plt.plot(a[:, 0]*6e4, 1e3*a[:, 1], "k-", label="Eq. (23), Table I row 1 (fit to the experiments)")
     plt.axhline(1e3*a[0, 2], color="k", ls=":", lw=0.8, label="Eq. (1): Q0, open top")
-for lab, pick, mk in (("PailhaPouliquen dilatancy", lambda r: r["dilatancy"] != "none", "o"),
-                      ("none (incompressible continuum)", lambda r: r["dilatancy"] == "none", "s")):
-    pts = [(float(r["Qair_lpm"]), 1e3*float(r["Q"]), r["top"]) for r in rows
-           if r.get("Q") and r["row"] == "row1" and abs(float(r["d"]) - 538e-6) < 1e-9 and pick(r)
-           and r["name"].startswith(("row1-", "none-row1-"))]
-    for tb, fill in (("inject", True), ("open", False)):
-        p = sorted((q, Q) for q, Q, t in pts if t == tb)
-        if p:
-            plt.plot(*zip(*p), mk + ("-" if tb == "inject" else ""), mfc=None if fill else "none",
-                     label=f"{lab}, {'closed/injected top' if tb == 'inject' else 'open top'}")
+# the dilatant points: the default lag 3 ms (tau3-*, gas-q24-tau3e-3)
+dil = [r for r in rows if r.get("Q") and (r["name"].startswith("tau3-row1-")
+       or r["name"] == "gas-q24-tau3e-3") and r["row"] == "row1"
+       and abs(float(r["d"]) - 538e-6) < 1e-9]
+for tb, mk, lab in (("inject", "o-", "PailhaPouliquen (lag 3 ms), closed/injected top"),
+                    ("open", "o", "PailhaPouliquen (lag 3 ms), open top")):
+    p = sorted((float(r["Qair_lpm"]), 1e3*float(r["Q"])) for r in dil if r["top"] == tb)
+    if p:
+        plt.plot(*zip(*p), mk, mfc=None if tb == "inject" else "none", label=lab)
 prev = sorted((float(r["Qair_lpm"]), 1e3*float(r["Q"])) for n, r in none_rows.items()
               if n.startswith("sweep-d538-") and r.get("Q"))
 if prev:
