@@ -96,7 +96,7 @@ out.append("Far: least-squares slope of pf(z) over 30 mm < z < free surface - 10
 out.append("| run | t [s] | far [Pa/m] | vs 3856 | near [Pa/m] | vs 58010 | near/far |")
 out.append("|---|---|---|---|---|---|---|")
 plt.figure(figsize=(6.4, 4.4))
-for name in ("row1-q12", "tau3-row1-q12"):
+for name in ("tau3-row1-q12", "pred-row1-q12"):
     s = axis_slopes(os.path.join(runs, name))
     if not s:
         continue

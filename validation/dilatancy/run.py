@@ -14,6 +14,9 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   rows   : rows 2-5 at 12 L/min (boxes also at their tutorial 2 L/min),
            default tutorial meshes, and row 1 in 3D
   gas    : row 1 at 24 L/min without the pore-gas source, and with tau 3 ms
+  calibb : row 1, d 538 um, open top: b = 0.6, 1, 1.5 (lag 3 ms): the
+           calibration of b, the coefficient Q depends on
+  pred   : every point again with the calibrated b (B_CAL)
   tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
 
@@ -104,6 +107,25 @@ if "gas" in want:
                      coeffs=dict(poreGasSource="no")))
     jobs.append(dict(name="gas-q24-tau3e-3", row="row1", qlpm=24,
                      coeffs=dict(dilatationRelaxationTime=3e-3)))
+if "calibb" in want:
+    # the one calibration the issue allows: b on row 1, d 538 um, open top
+    for b in (0.6, 1.0, 1.5):
+        jobs.append(dict(name=f"calibb-b{b}", row="row1", qlpm=0, top_bc="open",
+                         coeffs=dict(b=b), endTime=0.16))
+if "pred" in want:
+    # every point with the calibrated b (B_CAL) and the default lag
+    bc = dict(b=float(os.environ.get("B_CAL", "0.31")))
+    for tag, q, d, tb in [("open", 0, None, "open"), ("closed", 0, None, "inject"),
+                          ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
+                          ("q24", 24, None, "inject"),
+                          ("d190-q12", 12, 190e-6, "inject"),
+                          ("d1129-q12", 12, 1129e-6, "inject")]:
+        jobs.append(dict(name=f"pred-row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb,
+                         coeffs=bc, endTime=0.16 if tb == "open" else 0.12))
+    for r in ("row1-3D", "row2", "row3", "row4", "row5"):
+        jobs.append(dict(name=f"pred-{r}-q12", row=r, qlpm=12, coeffs=bc))
+    for r in ("row4", "row5"):
+        jobs.append(dict(name=f"pred-{r}-q2", row=r, qlpm=2, coeffs=bc))
 if "tau3" in want:
     # the row 1 points and rows 2-3 with the lag tau = 3 ms
     t3 = dict(dilatationRelaxationTime=3e-3)

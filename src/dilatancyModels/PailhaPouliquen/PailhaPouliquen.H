@@ -51,7 +51,7 @@ Usage
     PailhaPouliquenCoeffs
     {
         K           4;      // dilatancy constant
-        b           0.31;   // phi_eq = phib/(1 + b I)
+        b           0.7;    // phi_eq = phib/(1 + b I), calibrated
         phiMin      0.3;    // floor of phi and phi_eq
         phiMax      0.64;   // ceiling of phi (random close packing)
         tanPsiMax   0.4;    // clip of tan(psi)
@@ -62,7 +62,7 @@ Usage
     \table
         Property  | Description                               | Required | Default
         K         | dilatancy constant, tan(psi) = K (phi - phi_eq) | no | 4
-        b         | slope of phi_eq = phib/(1 + b I)          | no       | 0.31
+        b         | slope of phi_eq = phib/(1 + b I)          | no       | 0.7
         phiMin    | floor of phi and phi_eq, in (0, phib]     | no       | 0.3
         phiMax    | ceiling of phi, in [phib, 1)              | no       | max(0.64, phib)
         tanPsiMax | clip of the dilatancy angle, (0, 1]       | no       | 0.4
@@ -70,10 +70,12 @@ Usage
     \endtable
 
     Sources: K of order 1-5 (Pailha and Pouliquen 2009 fitted K = 4.09 to
-    the dilatancy of glass beads under water); b = 0.31 and the clip 0.4 are
-    SedFoam's defaults.  K is the one coefficient calibrated in this
-    project (row 1 of Table I of Zhou et al. 2019, top open, d 538 um): see
-    validation/dilatancy/README.md.
+    the dilatancy of glass beads under water); the clip 0.4 is SedFoam's.
+    b is the one coefficient calibrated in this project: 0.7 makes row 1 of
+    Table I of Zhou et al. (2019) (cylinder L 60, bottom disk D 10 mm,
+    d 538 um, top open) discharge at Eq. (1)'s Q0 (-0.6 %); SedFoam's
+    default is 0.31 (+16.7 % there).  Everything else is predicted with it
+    unchanged: validation/dilatancy/README.md.
 
 SourceFiles
     PailhaPouliquen.C

@@ -58,7 +58,7 @@ Usage
     PailhaPouliquenCoeffs
     {
         K           4;
-        b           0.31;
+        b           0.7;
         phiMin      0.3;
     }
     \endverbatim
