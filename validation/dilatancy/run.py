@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Dilatancy (issue: predict the experiments): copies of the Table I
+"""Dilatancy against the experiments: copies of the Table I
 tutorials with dilatancyModel PailhaPouliquen, against the paper's fitted
 analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
 
@@ -108,7 +108,7 @@ if "gas" in want:
     jobs.append(dict(name="gas-q24-tau3e-3", row="row1", qlpm=24,
                      coeffs=dict(dilatationRelaxationTime=3e-3)))
 if "calibb" in want:
-    # the one calibration the issue allows: b on row 1, d 538 um, open top
+    # the one calibrated coefficient: b on row 1, d 538 um, open top
     for b in (0.6, 1.0, 1.5):
         jobs.append(dict(name=f"calibb-b{b}", row="row1", qlpm=0, top_bc="open",
                          coeffs=dict(b=b), endTime=0.16))
