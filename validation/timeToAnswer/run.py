@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Time to answer (issue 12): Q error against solver CPU for the Courant
+"""Time to answer: Q error against solver CPU for the Courant
 limit (maxCo = maxAlphaCo 0.2 / 0.5 / 1), the steady-state stop of
 orificeMassFlow and cheaper pore-pressure settings, on copies of the
 tutorials (the tutorials themselves are not changed).
