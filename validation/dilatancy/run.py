@@ -17,6 +17,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   calibb : row 1, d 538 um, open top: b = 0.6, 1, 1.5 (lag 3 ms): the
            calibration of b, the coefficient Q depends on
   pred   : every point again with the calibrated b (B_CAL)
+  mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
   tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
 
@@ -126,6 +127,11 @@ if "pred" in want:
         jobs.append(dict(name=f"pred-{r}-q12", row=r, qlpm=12, coeffs=bc))
     for r in ("row4", "row5"):
         jobs.append(dict(name=f"pred-{r}-q2", row=r, qlpm=2, coeffs=bc))
+if "mesh" in want:
+    # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
+    for dx in (2, 0.5):
+        jobs.append(dict(name=f"mesh-row1-q12-dx{dx}", row="row1", qlpm=12,
+                         coeffs=dict(b=0.7), args=("-dx", str(dx))))
 if "tau3" in want:
     # the row 1 points and rows 2-3 with the lag tau = 3 ms
     t3 = dict(dilatationRelaxationTime=3e-3)
