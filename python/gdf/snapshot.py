@@ -1,5 +1,5 @@
-"""gdf.snapshot: a mid-plane picture of a silo run, |U|, alpha.grains and
-p_f side by side, from any case (siloCase cases, tutorials), with
+"""gdf.snapshot: a mid-plane picture of a silo run, |U|, alpha.grains,
+p_f and (with a dilatancy model) the packing side by side, from any case (siloCase cases, tutorials), with
 matplotlib on the cell centres of the plane y = 0 (bin/siloSnapshot).
 
 Cell centres and volumes come from OpenFOAM's postProcess (writeCellCentres,
@@ -91,6 +91,10 @@ def snapshot(case, png, t=None):
     vals["alpha.grains"] = a[keep] if a is not None else None
     pf = field(case, t, "pf", n)
     vals["p_f [Pa]"] = pf[keep] if pf is not None else None
+    ph = field(case, t, "packing", n)      # with a dilatancy model only
+    if ph is not None and a is not None:
+        # the packing inside the granular region (NaN-free: air shows phib)
+        vals["packing phi"] = np.where(a[keep] > 0.5, ph[keep], np.nan)
     hk = h[keep]
     if variant == "axi":
         x = np.concatenate([x, -x])
@@ -110,7 +114,7 @@ def snapshot(case, png, t=None):
                                                               4.4 * width),
                                       4.6))
     cmaps = {"|U| [m/s]": "viridis", "alpha.grains": "copper_r",
-             "p_f [Pa]": "coolwarm"}
+             "p_f [Pa]": "coolwarm", "packing phi": "magma"}
     grains = vals["alpha.grains"] > 0.5 if vals["alpha.grains"] is not None \
         else np.ones(len(x), bool)
     for ax, (k, v) in zip(axes[0], panels):
