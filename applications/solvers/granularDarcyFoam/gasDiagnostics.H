@@ -16,8 +16,6 @@ if (gasCoupled && runTime.writeTime())
           ? gSum(packingPtr().boundaryField()[patchi].patchInternalField()
                *magSf)/S
           : phib.value();
-        const scalar aBed = drag->a(phiP);
-        const scalar bBed = drag->b(phiP);
         const scalarField sn(pfp.snGrad());
         const scalarField& Kp = Kpf.boundaryField()[patchi];
         const scalar gradN = gSum(sn*magSf)/S;
@@ -34,7 +32,7 @@ if (gasCoupled && runTime.writeTime())
         }
         Info<< ", mean |w| " << w << " m/s, Re_p "
             << drag->Rep(w) << ", inertial/viscous drag "
-            << bBed*w/aBed
+            << drag->ForchheimerRatio(w, phiP)
             << (forchheimer ? "" : " (not applied: gasModel Darcy)") << endl;
     }
 }

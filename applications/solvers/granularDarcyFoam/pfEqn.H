@@ -46,8 +46,8 @@ if (gasCoupled)
             // the air keeps the bed's (phib) coefficients over zetaInf
             const scalar Kair =
                 ForchheimerDrag::mobility(aBed/zetaInf, bBed/zetaInf, G);
-            const scalar a1 = min(max(alpha1[celli], scalar(0)), scalar(1));
-            const scalar Knew = 1/(a1/Kbed + (1 - a1)/Kair);
+            const scalar Knew =
+                ForchheimerDrag::blendedMobility(Kbed, Kair, alpha1[celli]);
             if (Kpf[celli] > 0)
             {
                 maxDK = max(maxDK, mag(Knew - Kpf[celli])/Knew);

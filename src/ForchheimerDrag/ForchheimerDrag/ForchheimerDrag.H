@@ -156,6 +156,20 @@ public:
                 return 2/(a + sqrt(sqr(a) + 4*b*magGradP));
             }
 
+            //- Mobility of a cell holding a fraction alpha (clipped to
+            //  [0, 1]) of bed and 1 - alpha of air: the two resistances in
+            //  series, 1/(alpha/Kbed + (1 - alpha)/Kair)
+            static scalar blendedMobility
+            (
+                const scalar Kbed,
+                const scalar Kair,
+                const scalar alpha
+            )
+            {
+                const scalar a1 = min(max(alpha, scalar(0)), scalar(1));
+                return 1/(a1/Kbed + (1 - a1)/Kair);
+            }
+
             //- Particle Reynolds number rho_f |w| d/eta_f
             scalar Rep(const scalar magW) const;
 

@@ -91,6 +91,17 @@ int main()
             1.2*0.1*538e-6/1.8e-5, 1e-14);
     }
 
+    // --- Bed/air blend of a cell (resistances in series) -----------------------
+    close("blended mobility: alpha 1 is the bed",
+        ForchheimerDrag::blendedMobility(2e-5, 3e-3, 1), 2e-5, 1e-15);
+    close("blended mobility: alpha 0 is the air",
+        ForchheimerDrag::blendedMobility(2e-5, 3e-3, 0), 3e-3, 1e-15);
+    close("blended mobility: alpha 0.5 is the harmonic mean",
+        ForchheimerDrag::blendedMobility(2e-5, 3e-3, 0.5),
+        2/(1/2e-5 + 1/3e-3), 1e-14);
+    close("blended mobility: alpha clipped to [0, 1] (MULES overshoot)",
+        ForchheimerDrag::blendedMobility(2e-5, 3e-3, 1.001), 2e-5, 1e-15);
+
     // --- Darcy and constant --------------------------------------------------
     {
         ForchheimerDrag darcy(dragDict("permeabilityModel Darcy;"), d);
