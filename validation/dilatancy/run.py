@@ -84,23 +84,34 @@ if "calib" in want:
                      coeffs=dict(K=4, dilatationRelaxationTime=2e-3), endTime=0.16))
     jobs.append(dict(name="calib-K7-maxCo0.1", row="row1", qlpm=0, top_bc="open",
                      coeffs=dict(K=7), endTime=0.16, maxCo=0.1))
-if "row1" in want or "none" in want:
-    pts = [("open", 0, None, "open"), ("closed", 0, None, "inject"),
-           ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
-           ("q24", 24, None, "inject"), ("d190-q12", 12, 190e-6, "inject"),
-           ("d1129-q12", 12, 1129e-6, "inject")]
-    for tag, q, d, tb in pts:
-        if "row1" in want:
-            jobs.append(dict(name=f"row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb,
-                             endTime=0.16 if tb == "open" else 0.12))
-        if "none" in want:
-            jobs.append(dict(name=f"none-row1-{tag}", row="row1", qlpm=q, d=d,
-                             top_bc=tb, dil=False))
-if "rows" in want:
-    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
-        jobs.append(dict(name=f"{r}-q12", row=r, qlpm=12))
-    for r in ("row4", "row5"):
-        jobs.append(dict(name=f"{r}-q2", row=r, qlpm=2))
+# the row 1 points (tag, Q_air [L/min], d, top) and the other Table I rows
+ROW1 = [("open", 0, None, "open"), ("closed", 0, None, "inject"),
+        ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
+        ("q24", 24, None, "inject"), ("d190-q12", 12, 190e-6, "inject"),
+        ("d1129-q12", 12, 1129e-6, "inject")]
+ROWS = [(r, 12) for r in ("row2", "row3", "row4", "row5", "row1-3D")] \
+    + [(r, 2) for r in ("row4", "row5")]
+
+
+def series(prefix, coeffs=None, row1=True, rows=True, skip=(), dil=True):
+    """Jobs for the row 1 points and/or the other rows, names prefix+..."""
+    out = []
+    if row1:
+        for tag, q, d, tb in ROW1:
+            if tag not in skip:
+                out.append(dict(name=f"{prefix}row1-{tag}", row="row1", qlpm=q, d=d,
+                                top_bc=tb, coeffs=coeffs, dil=dil,
+                                endTime=0.16 if tb == "open" else 0.12))
+    if rows:
+        out += [dict(name=f"{prefix}{r}-q{q}", row=r, qlpm=q, coeffs=coeffs, dil=dil)
+                for r, q in ROWS]
+    return out
+
+
+if "row1" in want or "rows" in want:
+    jobs += series("", row1="row1" in want, rows="rows" in want)
+if "none" in want:
+    jobs += series("none-", rows=False, dil=False)
 if "gas" in want:
     # the noisy high-gas-flux runs: the pore-gas source of the dilation off,
     # and a longer lag of the imposed dilation
@@ -115,36 +126,16 @@ if "calibb" in want:
                          coeffs=dict(b=b), endTime=0.16))
 if "pred" in want:
     # every point with the calibrated b (B_CAL) and the default lag
-    bc = dict(b=float(os.environ.get("B_CAL", "0.31")))
-    for tag, q, d, tb in [("open", 0, None, "open"), ("closed", 0, None, "inject"),
-                          ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
-                          ("q24", 24, None, "inject"),
-                          ("d190-q12", 12, 190e-6, "inject"),
-                          ("d1129-q12", 12, 1129e-6, "inject")]:
-        jobs.append(dict(name=f"pred-row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb,
-                         coeffs=bc, endTime=0.16 if tb == "open" else 0.12))
-    for r in ("row1-3D", "row2", "row3", "row4", "row5"):
-        jobs.append(dict(name=f"pred-{r}-q12", row=r, qlpm=12, coeffs=bc))
-    for r in ("row4", "row5"):
-        jobs.append(dict(name=f"pred-{r}-q2", row=r, qlpm=2, coeffs=bc))
+    jobs += series("pred-", dict(b=float(os.environ.get("B_CAL", "0.31"))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):
         jobs.append(dict(name=f"mesh-row1-q12-dx{dx}", row="row1", qlpm=12,
                          coeffs=dict(b=0.7), args=("-dx", str(dx))))
 if "tau3" in want:
-    # the row 1 points and rows 2-3 with the lag tau = 3 ms
-    t3 = dict(dilatationRelaxationTime=3e-3)
-    for tag, q, d, tb in [("open", 0, None, "open"), ("closed", 0, None, "inject"),
-                          ("q6", 6, None, "inject"), ("q12", 12, None, "inject"),
-                          ("d190-q12", 12, 190e-6, "inject"),
-                          ("d1129-q12", 12, 1129e-6, "inject")]:
-        jobs.append(dict(name=f"tau3-row1-{tag}", row="row1", qlpm=q, d=d, top_bc=tb,
-                         coeffs=t3, endTime=0.16 if tb == "open" else 0.12))
-    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
-        jobs.append(dict(name=f"tau3-{r}-q12", row=r, qlpm=12, coeffs=t3))
-    for r in ("row4", "row5"):
-        jobs.append(dict(name=f"tau3-{r}-q2", row=r, qlpm=2, coeffs=t3))
+    # the row 1 points but 24 L/min (gas-q24-tau3e-3) and the other rows with
+    # the lag tau = 3 ms (b 0.31)
+    jobs += series("tau3-", dict(dilatationRelaxationTime=3e-3), skip=("q24",))
 if "sens" in want:
     for k, v in (("phiMin", 0.25), ("phiMin", 0.35), ("b", 0.2), ("b", 0.5),
                  ("dilatationRelaxationTime", 5e-4),

@@ -63,6 +63,30 @@ Foam::scalar slope
 }
 
 
+//- Mean and standard deviation of v over [a, b)
+void meanStd
+(
+    const Foam::UList<Foam::scalar>& v,
+    const Foam::label a,
+    const Foam::label b,
+    Foam::scalar& mean,
+    Foam::scalar& stdDev
+)
+{
+    using namespace Foam;
+
+    scalar s = 0, s2 = 0;
+    for (label i = a; i < b; ++i)
+    {
+        s += v[i];
+        s2 += sqr(v[i]);
+    }
+    const label n = b - a;
+    mean = s/n;
+    stdDev = Foam::sqrt(Foam::max(s2/n - Foam::sqr(mean), scalar(0)));
+}
+
+
 Foam::scalar median(Foam::scalarList v)
 {
     using namespace Foam;
@@ -187,14 +211,7 @@ Foam::functionObjects::orificeMassFlow::findSteadyWindow() const
     w.tEnd = tHist_[b - 1];
     w.Q = slope(tHist_, mHist_, a, b);
 
-    scalar s = 0, s2 = 0;
-    for (label i = a; i < b; ++i)
-    {
-        s += QHist_[i];
-        s2 += sqr(QHist_[i]);
-    }
-    w.QMean = s/w.nSamples;
-    w.QStd = sqrt(max(s2/w.nSamples - sqr(w.QMean), scalar(0)));
+    meanStd(QHist_, a, b, w.QMean, w.QStd);
 
     const scalar Q1 = slope(tHist_, mHist_, a, m);
     const scalar Q2 = slope(tHist_, mHist_, m, b);
@@ -296,14 +313,7 @@ Foam::functionObjects::orificeMassFlow::findStopWindow() const
       : 0;
     w.steady = w.Q > VSMALL && w.spread <= stopTolerance_;
 
-    scalar s = 0, s2 = 0;
-    for (label i = a; i < b; ++i)
-    {
-        s += QHist_[i];
-        s2 += sqr(QHist_[i]);
-    }
-    w.QMean = s/w.nSamples;
-    w.QStd = sqrt(max(s2/w.nSamples - sqr(w.QMean), scalar(0)));
+    meanStd(QHist_, a, b, w.QMean, w.QStd);
 
     return w;
 }

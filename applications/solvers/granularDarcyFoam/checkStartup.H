@@ -56,18 +56,6 @@
     gasKeys.append(permeabilityModel::keywords(gasProperties));
     gasKeys.append(parameterKeys);
     checkedEntries::checkKeywords(gasProperties, gasKeys);
-    const label nPfMinCheck
-    (
-        gasProperties.getOrDefault<label>("minForchheimerIter", 2)
-    );
-    if (nPfMinCheck < 1)
-    {
-        FatalIOErrorInFunction(gasProperties)
-            << "Entry 'minForchheimerIter' = " << nPfMinCheck
-            << " in dictionary " << gasProperties.name()
-            << " is out of range: valid range is [1, nForchheimerIter]"
-            << exit(FatalIOError);
-    }
     if (gasProperties.isDict("analytical"))
     {
         wordList analyticalKeys(siloFlowModel::keywords);

@@ -107,6 +107,7 @@ const bool forchheimer(gasModel == "Forchheimer");
 autoPtr<ForchheimerDrag> drag;
 scalar zetaInf = 100;
 label nPfIter = 1;
+label nPfMin = 2;
 scalar pfTolerance = 1e-6;
 if (gasCoupled)
 {
@@ -115,6 +116,18 @@ if (gasCoupled)
     zetaInf = checkedEntries::getOrDefault(gasProperties, "zetaInf", dimless,
         100, checkedEntries::positive()).value();
     nPfIter = gasProperties.getOrDefault<label>("nForchheimerIter", 30);
+    // minForchheimerIter 1 accepts the first solve of a step when K changed
+    // by less than ForchheimerTolerance since the last step (default 2: K
+    // is always recomputed once)
+    nPfMin = gasProperties.getOrDefault<label>("minForchheimerIter", 2);
+    if (nPfMin < 1)
+    {
+        FatalIOErrorInFunction(gasProperties)
+            << "Entry 'minForchheimerIter' = " << nPfMin
+            << " in dictionary " << gasProperties.name()
+            << " is out of range: valid range is [1, nForchheimerIter]"
+            << exit(FatalIOError);
+    }
     pfTolerance = checkedEntries::getOrDefault(gasProperties,
         "ForchheimerTolerance", dimless, 1e-6,
         checkedEntries::positive()).value();
@@ -317,6 +330,13 @@ else
     );
 }
 volScalarField& pf = pfPtr();
+
+// The last Picard iteration solves with pfFinal's controls if fvSolution
+// has them (the others with pf's, which may then be loose)
+const bool havePfFinal
+(
+    mesh.solutionDict().subDict("solvers").found("pfFinal")
+);
 
 // Gas mobility K [m2/(Pa s)], w = -K grad(pf)
 volScalarField Kpf

@@ -10,21 +10,6 @@ if (gasCoupled)
     const scalar aBed = drag->a(phib.value());
     const scalar bBed = forchheimer ? drag->b(phib.value()) : 0;
 
-    // Cheaper solve: minForchheimerIter 1 accepts the first
-    // solve of a step when K changed by less than ForchheimerTolerance
-    // since the last step (default 2: K is always recomputed once); the
-    // last iteration solves with pfFinal's controls if fvSolution has
-    // them (the others with pf's, which may then be loose)
-    const label nPfMin
-    (
-        gasProperties.getOrDefault<label>("minForchheimerIter", 2)
-    );
-    const bool havePfFinal
-    (
-        static_cast<const fvSolution&>(mesh).subDict("solvers")
-       .found(pf.select(true))
-    );
-
     label iter = 0;
     scalar dK = GREAT;
     scalar residual = 0;
