@@ -18,8 +18,14 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            calibration of b, the coefficient Q depends on
   pred   : every point again with the calibrated b (B_CAL)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
+  meshnone : the same three axi meshes without dilatancy, today's numerics
+  mesh3D : row 1 in 3D at 12 L/min, b 0.7: dx/refine 6/3 and 3/1.5 mm
+           (default 4/2)
   tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
+  bev    : Beverloo, row 1 axi, d 538 um, top open, no air: D = 10, 15,
+           20 mm, b 0.7 and without dilatancy (D 10 with b 0.7 is
+           pred-row1-open)
 
 JOBS runs at a time (default 2); ONLY=name,name picks runs.  Writes results.csv; post.py tabulates
 and plots.  Every run's case stays in runs/NAME (git-ignored).
@@ -132,6 +138,14 @@ if "mesh" in want:
     for dx in (2, 0.5):
         jobs.append(dict(name=f"mesh-row1-q12-dx{dx}", row="row1", qlpm=12,
                          coeffs=dict(b=0.7), args=("-dx", str(dx))))
+if "meshnone" in want:
+    for dx in (2, 1, 0.5):
+        jobs.append(dict(name=f"meshnone-row1-q12-dx{dx}", row="row1", qlpm=12,
+                         dil=False, args=("-dx", str(dx))))
+if "mesh3D" in want:
+    for dx in (6, 3):
+        jobs.append(dict(name=f"mesh3D-row1-q12-dx{dx}", row="row1-3D", qlpm=12,
+                         coeffs=dict(b=0.7), args=("-dx", str(dx), "-refine", str(dx/2))))
 if "tau3" in want:
     # the row 1 points but 24 L/min (gas-q24-tau3e-3) and the other rows with
     # the lag tau = 3 ms (b 0.31)
@@ -142,6 +156,15 @@ if "sens" in want:
                  ("dilatationRelaxationTime", 2e-3)):
         jobs.append(dict(name=f"sens-{k}{v}", row="row1", qlpm=12,
                          coeffs={k: v}))
+if "bev" in want:
+    # Q against D with the top open (Eq. 1: Q0 = C rho_b sqrt(g) (D - k d)^5/2)
+    for D in (10, 15, 20):
+        for dil in (True, False):
+            if D == 10 and dil:
+                continue                      # pred-row1-open
+            jobs.append(dict(name=f"bev-D{D}-{'b0.7' if dil else 'none'}", row="row1",
+                             qlpm=0, top_bc="open", dil=dil, coeffs=dict(b=0.7),
+                             endTime=0.16, args=("-D", str(D))))
 only = os.environ.get("ONLY")       # comma-separated run names
 if only:
     jobs = [j for j in jobs if j["name"] in only.split(",")]

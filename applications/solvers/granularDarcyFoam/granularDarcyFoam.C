@@ -63,6 +63,11 @@ Description
         constant/gasProperties      | rhoF, etaF, gasModel (none, Darcy,
                                       Forchheimer), permeabilityModel,
                                       zetaInf
+        system/controlDict          | maxCo, maxAlphaCo, maxDeltaT and
+                                      minDeltaT (the stability guard: the
+                                      run stops with its last step written
+                                      when deltaT would fall below it;
+                                      default 1e-8 s)
     \endplaintable
 
 \*---------------------------------------------------------------------------*/
@@ -110,6 +115,7 @@ int main(int argc, char *argv[])
     #include "gasStartup.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
+    #include "stabilityGuard.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -148,6 +154,20 @@ int main(int argc, char *argv[])
         runTime.write();
 
         runTime.printExecutionTime(Info);
+    }
+
+    if (stabilityGuardTripped)
+    {
+        FatalErrorInFunction
+            << "the run became unstable at t = " << runTime.timeName()
+            << " s: the time step fell below minDeltaT = " << minDeltaT
+            << " s (" << runTime.controlDict().name() << ")." << nl
+            << "    The last completed step is written as time "
+            << runTime.timeName() << ", with finite fields: restart"
+            << " from it once the cause is changed (the time step, the"
+            << " mesh or the model coefficients; validation/stabilityMap"
+            << " and validation/dilatancy list what fails where)."
+            << exit(FatalError);
     }
 
     Info<< "End\n" << endl;
