@@ -129,15 +129,19 @@ plt.figure(figsize=(6.4, 4.4))
 if a is not None:
     plt.plot(a[:, 0]*6e4, 1e3*a[:, 1], "k-", label="Eq. (23), Table I row 1 (fit to the experiments)")
     plt.axhline(1e3*a[0, 2], color="k", ls=":", lw=0.8, label="Eq. (1): Q0, open top")
-# the dilatant points: the default lag 3 ms (tau3-*, gas-q24-tau3e-3)
-dil = [r for r in rows if r.get("Q") and (r["name"].startswith("tau3-row1-")
-       or r["name"] == "gas-q24-tau3e-3") and r["row"] == "row1"
-       and abs(float(r["d"]) - 538e-6) < 1e-9]
-for tb, mk, lab in (("inject", "o-", "PailhaPouliquen (lag 3 ms), closed/injected top"),
-                    ("open", "o", "PailhaPouliquen (lag 3 ms), open top")):
-    p = sorted((float(r["Qair_lpm"]), 1e3*float(r["Q"])) for r in dil if r["top"] == tb)
-    if p:
-        plt.plot(*zip(*p), mk, mfc=None if tb == "inject" else "none", label=lab)
+# the dilatant points: b 0.7 (the default, pred-*) and the literature's
+# b 0.31 (tau3-*, gas-q24-tau3e-3), both with the default lag 3 ms
+def d538(r):
+    return r.get("Q") and r["row"] == "row1" and abs(float(r["d"]) - 538e-6) < 1e-9
+for sel, col, lab in ((lambda n: n.startswith("pred-row1-"), "C0", "PailhaPouliquen b 0.7 (default)"),
+                      (lambda n: n.startswith("tau3-row1-") or n == "gas-q24-tau3e-3", "C1",
+                       "PailhaPouliquen b 0.31 (literature)")):
+    dil = [r for r in rows if d538(r) and sel(r["name"])]
+    for tb, mk, tl in (("inject", "o-", "closed/injected top"), ("open", "o", "open top")):
+        p = sorted((float(r["Qair_lpm"]), 1e3*float(r["Q"])) for r in dil if r["top"] == tb)
+        if p:
+            plt.plot(*zip(*p), mk, color=col, mfc=None if tb == "inject" else "none",
+                     label=f"{lab}, {tl}")
 prev = sorted((float(r["Qair_lpm"]), 1e3*float(r["Q"])) for n, r in none_rows.items()
               if n.startswith("sweep-d538-") and r.get("Q"))
 if prev:
@@ -147,6 +151,81 @@ plt.xlabel("Q_air [L/min]"); plt.ylabel("Q [g/s]")
 plt.title("Row 1 (L 60, D 10 mm, d 538 um), axisymmetric, dx 1 mm")
 plt.legend(fontsize=7); plt.tight_layout()
 plt.savefig(os.path.join(here, "Q_vs_Qair.png"), dpi=110); plt.close()
+
+# Beverloo with the top open: Q against D (row 1 silo, d 538 um, axi dx 1 mm)
+D_RUNS = {("b0.7", 10): "pred-row1-open", ("none", 10): "bev-D10-none"}
+for D in (15, 20):
+    for m in ("b0.7", "none"):
+        D_RUNS[(m, D)] = f"bev-D{D}-{m}"
+byname = {r["name"]: r for r in rows}
+
+
+def q_of(name):
+    """Steady Q of a run [kg/s]; for a run that stopped before its steady
+    window closed, the mean Q_i over its last 20 ms (marked)"""
+    r = byname.get(name)
+    if r and r.get("Q"):
+        return float(r["Q"]), ""
+    f = os.path.join(runs, name, "postProcessing/orificeMassFlow/0/orificeMassFlow.dat")
+    if not os.path.exists(f):
+        return None, ""
+    a = np.loadtxt(f, comments="#")
+    w = a[:, 0] > a[-1, 0] - 0.02
+    return a[w, 1].mean(), f" (rc {r['rc'] if r else '?'} at t {a[-1, 0]:.3f} s: mean Q_i of its last 20 ms)"
+
+
+def eq1(D):
+    """Eq. (1), Table I row 1 (siloFlowRate -Qair 0 -top open semantics: Q0)"""
+    t = subprocess.run(["siloFlowRate", "-silo", "cylinderBottomDisk", "-d", "538e-6",
+                        "-D", f"{D*1e-3:g}", "-Qair", "0", "-csv"],
+                       capture_output=True, text=True, check=True).stdout
+    l = [l for l in t.splitlines() if l and l[0].isdigit()][0]
+    return float(l.split(",")[2])
+
+
+out.append("\n## Beverloo, open top: Q against D (row 1 silo L 60 mm, d 538 um, axi dx 1 mm)\n")
+out.append("Eq. (1): Q0 = C0 phib rho_p (1 - alpha_D exp(-beta D/d)) pi D^2/4 sqrt(g D), "
+           "Table I row 1 (C0 0.69, alpha_D 0.81, beta 0.08). C = Q/(phib rho_p pi D^2/4 "
+           "sqrt(g D)) is the discharge coefficient; Eq. (1) gives C0 G_D(D/d).\n")
+out.append("| D [mm] | D/d | Eq. (1) [g/s] | C of Eq. (1) | b 0.7 [g/s] | vs Eq. (1) | C | none [g/s] | vs Eq. (1) | C |")
+out.append("|---|---|---|---|---|---|---|---|---|---|")
+bev = {}
+notes = []
+try:
+    for D in (10, 15, 20):
+        q1 = eq1(D)
+        S = np.pi*(D*1e-3)**2/4*0.6*RHO_P*np.sqrt(9.81*D*1e-3)
+        cells = [f"{D}", f"{D/0.538:.1f}", f"{1e3*q1:.2f}", f"{q1/S:.3f}"]
+        for m in ("b0.7", "none"):
+            q, note = q_of(D_RUNS[(m, D)])
+            if note:
+                notes.append(f"{D_RUNS[(m, D)]}{note}")
+            bev[(m, D)] = q
+            cells += [f"{1e3*q:.2f}", f"{pct(q, q1):+.1f} %", f"{q/S:.3f}"] if q else ["", "", ""]
+        bev[("eq1", D)] = q1
+        out.append("| " + " | ".join(cells) + " |")
+    Ds = np.array([10, 15, 20.0])
+    for m in ("eq1", "b0.7", "none"):
+        if all(bev.get((m, D)) for D in Ds):
+            n = np.polyfit(np.log(Ds), np.log([bev[(m, D)] for D in Ds]), 1)[0]
+            # Beverloo's empty annulus: Q^(2/5) linear in D, zero at k d
+            sl, ic = np.polyfit(Ds, [bev[(m, D)]**0.4 for D in Ds], 1)
+            out.append(f"\n{m}: Q ~ D^{n:.2f} over D 10-20 mm; Q^(2/5) linear in D vanishes at "
+                       f"D = {-ic/sl:.2f} mm, k = {-ic/sl/0.538:.2f} grain diameters")
+    out += [f"\n{n}" for n in notes]
+    plt.figure(figsize=(6.4, 4.4))
+    Dc = np.linspace(8, 22, 29)
+    plt.plot(Dc, [1e3*eq1(D) for D in Dc], "k-", label="Eq. (1), Table I row 1")
+    for m, mk, lab in (("b0.7", "o", "PailhaPouliquen b 0.7"), ("none", "s", "none (the paper's continuum)")):
+        p = [(D, 1e3*bev[(m, D)]) for D in (10, 15, 20) if bev.get((m, D))]
+        plt.plot(*zip(*p), mk, mfc="none" if m == "none" else None, label=lab)
+    plt.xscale("log"); plt.yscale("log")
+    plt.xlabel("D [mm]"); plt.ylabel("Q [g/s]")
+    plt.title("Open top, row 1 silo (L 60 mm), d 538 um, axi dx 1 mm")
+    plt.legend(fontsize=8); plt.tight_layout()
+    plt.savefig(os.path.join(here, "beverloo.png"), dpi=110); plt.close()
+except Exception as err:
+    print("post.py: no Beverloo table (source etc/bashrc for siloFlowRate):", err)
 
 open(os.path.join(here, "tables.md"), "w").write("\n".join(out) + "\n")
 print("\n".join(out))
