@@ -41,7 +41,8 @@ Foam::dilatancyModel::dilatancyModel
     coeffs_(checkedEntries::coeffsDict(dict, type + "Coeffs")),
     phib_(phib),
     relaxationTime_(0),
-    poreGasSource_(true)
+    poreGasSource_(true),
+    filterLength_(0)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
     // the coefficients then come from their defaults
@@ -54,6 +55,9 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
+    filterLength_ = checkedEntries::getOrDefault(coeffs_,
+        "shearRateFilterLength", dimLength, 0,
+        checkedEntries::nonNegative()).value();
 
 }
 
