@@ -30,6 +30,13 @@ Description
     name) is optionalSubDict that refuses a near miss of the
     sub-dictionary's name.
 
+    getEnum(names, dict, key) and getEnumOrDefault(names, dict, key, deflt)
+    read a word option through OpenFOAM's Enum<> (Enum::get,
+    Enum::getOrDefault); a value that is not one of the names stops first
+    with the file, the keyword, the value and the valid choices (Enum's
+    own message names neither the keyword nor, for a sub-dictionary, what
+    it is part of).
+
     Header-only; shared by the project's libraries.
 
 \*---------------------------------------------------------------------------*/
@@ -43,6 +50,7 @@ Description
 #include "ITstream.H"
 #include "SubList.H"
 #include "wordList.H"
+#include "Enum.H"
 #include <cctype>
 #include <cmath>
 
@@ -358,6 +366,57 @@ inline const dictionary& coeffsDict(const dictionary& dict, const word& name)
         }
     }
     return dict;
+}
+
+
+// * * * * * * * * * * * * * * * Enumerations  * * * * * * * * * * * * * * * //
+
+//- Stop if the entry key of dict is there but not one of names
+template<class EnumType>
+inline void checkEnum
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key
+)
+{
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+    if (!eptr) { return; }
+    const word value(eptr->get<word>());
+    if (!names.found(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << value << " in dictionary "
+            << dict.name() << " is not a valid choice: valid choices are "
+            << names << exit(FatalIOError);
+    }
+}
+
+//- Mandatory word option read through Enum::get, checked first
+template<class EnumType>
+inline EnumType getEnum
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key
+)
+{
+    checkEnum(names, dict, key);
+    return names.get(key, dict);
+}
+
+//- Optional word option read through Enum::getOrDefault, checked first
+template<class EnumType>
+inline EnumType getEnumOrDefault
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key,
+    const EnumType deflt
+)
+{
+    checkEnum(names, dict, key);
+    return names.getOrDefault(key, dict, deflt);
 }
 
 } // End namespace checkedEntries

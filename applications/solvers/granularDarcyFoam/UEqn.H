@@ -19,16 +19,11 @@ if (viscousTransposed)
       - fvc::laplacian(etaStabf, U);
 }
 
-if (wallFriction)
+if (wallFriction.active())
 {
-    // Eq. (14), implicit: 2 muW p/(W |u|) in the grains
-    const dimensionedScalar uSmall("uSmall", dimVelocity, 1e-6);
-    UEqn += fvm::Sp
-    (
-        alpha1*2*frictionMuW*max(p, dimensionedScalar(dimPressure, Zero))
-       /(frictionW*(mag(U) + uSmall)),
-        U
-    );
+    // Eq. (14), implicit: fvm::Sp of alpha 2 muW max(p, 0)/(W |u|)
+    // (quasi2DWallFriction.H)
+    UEqn += wallFriction.Sp(alpha1, p, U);
 }
 
 UEqn.relax();

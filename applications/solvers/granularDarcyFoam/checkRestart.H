@@ -32,8 +32,8 @@
     (
         args.rootPath()/args.globalCaseName()/"constant"/"gasProperties"
     );
-    word startFrom("startTime");
-    word gasModelName("none");
+    startFromType startFrom(startFromType::startTime);
+    gasModelType gasModelChoice(gasModelType::none);
     {
         const bool throwing = FatalIOError.throwExceptions();
         const bool throwing2 = FatalError.throwExceptions();
@@ -43,13 +43,19 @@
             if (cis.good())
             {
                 const dictionary cd(cis);
-                startFrom = cd.getOrDefault<word>("startFrom", "startTime");
+                startFrom = startFromNames.getOrDefault
+                (
+                    "startFrom", cd, startFromType::startTime
+                );
             }
             IFstream gis(gasPropertiesPath);
             if (gis.good())
             {
                 const dictionary gd(gis);
-                gasModelName = gd.getOrDefault<word>("gasModel", "none");
+                gasModelChoice = gasModelNames.getOrDefault
+                (
+                    "gasModel", gd, gasModelType::none
+                );
             }
         }
         catch (const Foam::error&)
@@ -60,7 +66,7 @@
         FatalError.throwExceptions(throwing2);
     }
 
-    if (startFrom == "latestTime")
+    if (startFrom == startFromType::latestTime)
     {
         const fileName casePath(args.path());
 
@@ -137,7 +143,10 @@
                     "U", "p_rgh", "alpha.grains", "phi",
                     fileName("uniform")/"time"
                 });
-                if (gasModelName != "none") { required.append("pf"); }
+                if (gasModelChoice != gasModelType::none)
+                {
+                    required.append("pf");
+                }
             }
             DynamicList<fileName> missing, cut;
             for (const fileName& f : required)

@@ -12,7 +12,10 @@
     // Keywords of granularProperties: the rheology library's, the solver's
     // (phib, wallFriction) and the dilatancy model's selector and Coeffs
     wordList granularKeys(rheology->keywords());
-    granularKeys.append(wordList({"phib", "wallFriction", "dilatancyModel"}));
+    granularKeys.append
+    (
+        wordList({"phib", quasi2DWallFriction::dictName(), "dilatancyModel"})
+    );
     const word dilatancyName
     (
         granularProperties.getOrDefault<word>("dilatancyModel", "none")
@@ -39,11 +42,12 @@
     }
     granularKeys.append(parameterKeys);
     checkedEntries::checkKeywords(granularProperties, granularKeys);
-    if (granularProperties.isDict("wallFriction"))
+    if (granularProperties.isDict(quasi2DWallFriction::dictName()))
     {
         checkedEntries::checkKeywords
         (
-            granularProperties.subDict("wallFriction"), {"W", "muW"}
+            granularProperties.subDict(quasi2DWallFriction::dictName()),
+            quasi2DWallFriction::coeffNames()
         );
     }
 

@@ -54,23 +54,10 @@ rheology->writeData(Info);
 const dimensionedScalar rhoG("rhoG", phib*rheology->rhoP());
 Info<< "    bulk density phib rhoP = " << rhoG.value() << " kg/m3" << nl;
 
-// Quasi-2D wall friction, Eq. (14): f_w = -2 muW p u/(W |u|)
-const bool wallFriction
-(
-    granularProperties.found("wallFriction")
-);
-dimensionedScalar frictionW("W", dimLength, GREAT);
-dimensionedScalar frictionMuW("muW", dimless, Zero);
-if (wallFriction)
-{
-    const dictionary& wf = granularProperties.subDict("wallFriction");
-    frictionW = checkedEntries::get(wf, "W", dimLength,
-        checkedEntries::positive());
-    frictionMuW = checkedEntries::get(wf, "muW", dimless,
-        checkedEntries::nonNegative());
-    Info<< "    quasi-2D wall friction: W " << frictionW.value()
-        << " m, muW " << frictionMuW.value() << nl;
-}
+// Quasi-2D wall friction, Eq. (14): f_w = -2 muW p u/(W |u|), from the
+// optional wallFriction { W; muW; } (libgranularMixture)
+const quasi2DWallFriction wallFriction(granularProperties);
+wallFriction.writeData(Info);
 
 
 // Gas ---------------------------------------------------------------------------
@@ -93,16 +80,13 @@ const dimensionedScalar etaAir
         checkedEntries::positive())
 );
 
-const word gasModel(gasProperties.get<word>("gasModel"));
-if (gasModel != "none" && gasModel != "Darcy" && gasModel != "Forchheimer")
-{
-    FatalIOErrorInFunction(gasProperties)
-        << "Unknown gasModel " << gasModel << " in " << gasProperties.name()
-        << nl << "Valid gasModel choices: 3(none Darcy Forchheimer)"
-        << exit(FatalIOError);
-}
-const bool gasCoupled(gasModel != "none");
-const bool forchheimer(gasModel == "Forchheimer");
+const gasModelType gasModelChoice
+(
+    checkedEntries::getEnum(gasModelNames, gasProperties, "gasModel")
+);
+const word& gasModel(gasModelNames[gasModelChoice]);
+const bool gasCoupled(gasModelChoice != gasModelType::none);
+const bool forchheimer(gasModelChoice == gasModelType::Forchheimer);
 
 autoPtr<ForchheimerDrag> drag;
 scalar zetaInf = 100;
@@ -187,6 +171,7 @@ volScalarField p
 
 // Hydrostatic start: p = rhoG |g| (z_s - z) in the grains, below the highest
 // granular cell centre z_s, unless p_rgh was read from a restart time
+// (granularHydrostatics.H)
 const bool hydrostaticStart
 (
     pimple.dict().getOrDefault<bool>("hydrostaticInitialisation", true)
@@ -196,20 +181,8 @@ const bool hydrostaticStart
 );
 if (hydrostaticStart)
 {
-    const vector gHat(g.value()/max(mag(g.value()), SMALL));
-    const scalarField h(-(mesh.C().primitiveField() & gHat));
-    scalar hs = -GREAT;
-    forAll(alpha1, celli)
-    {
-        if (alpha1[celli] > 0.5) { hs = max(hs, h[celli]); }
-    }
-    reduce(hs, maxOp<scalar>());
-    forAll(p, celli)
-    {
-        p[celli] = rhoG.value()*mag(g.value())*max(hs - h[celli], 0)
-            *min(max(alpha1[celli], 0), 1);
-    }
-    p.correctBoundaryConditions();
+    // p = rhoG |g| (z_s - z) alpha (libgranularMixture)
+    const scalar hs = granularHydrostatics::pressure(p, alpha1, g, rhoG);
     p_rgh = p - rho*gh;
     p == p_rgh + rho*gh;
     Info<< "Hydrostatic initialisation below the fill height "
@@ -257,18 +230,16 @@ volScalarField illPosed
     dimensionedScalar(dimless, Zero)
 );
 
-const word pressureCoupling
+const pressureCouplingType pressureCouplingChoice
 (
-    pimple.dict().getOrDefault<word>("pressureCoupling", "projection")
+    checkedEntries::getEnumOrDefault(pressureCouplingNames, pimple.dict(),
+        "pressureCoupling", pressureCouplingType::projection)
 );
-if (pressureCoupling != "projection" && pressureCoupling != "PISO")
-{
-    FatalIOErrorInFunction(pimple.dict())
-        << "Unknown pressureCoupling " << pressureCoupling
-        << " in PIMPLE of system/fvSolution; valid: 2(projection PISO)"
-        << exit(FatalIOError);
-}
-const bool projection(pressureCoupling == "projection");
+const word& pressureCoupling(pressureCouplingNames[pressureCouplingChoice]);
+const bool projection
+(
+    pressureCouplingChoice == pressureCouplingType::projection
+);
 Info<< "Pressure coupling: " << pressureCoupling << nl;
 
 // The transposed viscous stress div(eta grad(U)^T) (on by default; off

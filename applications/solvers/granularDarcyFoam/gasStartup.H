@@ -55,12 +55,12 @@ if
             << " says the gas changes Q by more than a few % (closed or"
             << " injected top): consider gasModel Darcy" << nl;
     }
-    if (gasModel == "Forchheimer" && mag(r.QDarcy - r.Q) < 0.01*r.Q)
+    if (gasModelChoice == gasModelType::Forchheimer && mag(r.QDarcy - r.Q) < 0.01*r.Q)
     {
         Info<< "    Note: Darcy would give Q within 1 %: gasModel Darcy is"
             << " enough and cheaper (one linear solve per step)" << nl;
     }
-    if (gasModel == "Darcy" && mag(r.QDarcy - r.Q) > 0.05*r.Q)
+    if (gasModelChoice == gasModelType::Darcy && mag(r.QDarcy - r.Q) > 0.05*r.Q)
     {
         Info<< "    Note: the Forchheimer term changes Q by "
             << 100*mag(r.QDarcy - r.Q)/r.Q << " %: consider gasModel"

@@ -60,10 +60,19 @@ Description
     \plaintable
         constant/granularProperties | phib, rheology (granularViscosityModel)
                                       and optional wallFriction {W muW}
+                                      (quasi2DWallFriction)
         constant/gasProperties      | rhoF, etaF, gasModel (none, Darcy,
                                       Forchheimer), permeabilityModel,
                                       zetaInf
+        system/fvSolution PIMPLE    | pressureCoupling (projection, PISO;
+                                      default projection),
+                                      hydrostaticInitialisation (default
+                                      true: granularHydrostatics),
+                                      transposeStabilisation (default 1)
     \endplaintable
+
+    Word options are Enums (solverOptions.H): a bad value stops with the
+    file, the keyword, the value and the valid choices.
 
 \*---------------------------------------------------------------------------*/
 
@@ -78,6 +87,9 @@ Description
 #include "ForchheimerDrag.H"
 #include "siloFlowModel.H"
 #include "checkedEntries.H"
+#include "quasi2DWallFriction.H"
+#include "granularHydrostatics.H"
+#include "solverOptions.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "wedgePolyPatch.H"

@@ -33,7 +33,10 @@ Description
     I_N.  With I_N at (or above) the lower end of the well-posed window of
     the plain law (Barker et al. 2015), the law is well posed for all
     I < I_max; the high-I end (I > ~1) is left as in mu(I) ("partial").
-    Inside the well-posed window it equals mu(I).
+    Inside the well-posed window it equals mu(I).  The window (and with it
+    the default I_N and the illPosed indicator, which reports where the
+    plain law would be ill-posed) is computed from this model's muS,
+    deltaMu and I0.
 
 Usage
     \table

@@ -24,6 +24,9 @@ Group
 Description
     Constant viscosity, for verification against Newtonian solutions.
     mu(I) is reported as zero; the inertial number is still computed.
+    There is no mu(I), so the well-posedness window of Barker et al. (2015)
+    does not apply: illPosed is 0 everywhere and wellPosedWindow() stops
+    with an error.
 
 Usage
     \verbatim

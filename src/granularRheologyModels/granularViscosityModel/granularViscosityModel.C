@@ -111,6 +111,7 @@ void Foam::granularViscosityModel::setWellPosednessLaw
     scalar muS, scalar deltaMu, scalar I0
 )
 {
+    hasWellPosednessLaw_ = true;
     wpMuS_ = muS;
     wpDeltaMu_ = deltaMu;
     wpI0_ = I0;
@@ -152,9 +153,10 @@ Foam::granularViscosityModel::granularViscosityModel
         checkedEntries::getOrDefault(dict, "etaMin", dimDynamicViscosity, 0,
             checkedEntries::nonNegative())
     ),
-    wpMuS_(0.4),
-    wpDeltaMu_(0.28),
-    wpI0_(0.4)
+    hasWellPosednessLaw_(false),
+    wpMuS_(0),
+    wpDeltaMu_(0),
+    wpI0_(0)
 {
     if (etaMin_.value() >= etaMax_.value())
     {
@@ -233,15 +235,26 @@ Foam::scalar Foam::granularViscosityModel::eta
 
 bool Foam::granularViscosityModel::illPosed(const scalar I) const
 {
-    return wellPosedness(I, wpMuS_, wpDeltaMu_, wpI0_) >= 0;
+    return
+        hasWellPosednessLaw_
+     && wellPosedness(I, wpMuS_, wpDeltaMu_, wpI0_) >= 0;
 }
 
 
 Foam::Pair<Foam::scalar>
 Foam::granularViscosityModel::wellPosedWindow() const
 {
-    // The discriminant is negative at very low and very high I and positive
-    // in between: bracket both roots on a log grid, then bisect.
+    if (!hasWellPosednessLaw_)
+    {
+        FatalErrorInFunction
+            << "The granular viscosity law " << dict_.get<word>
+               ("granularViscosityModel")
+            << " has no mu(I): the well-posedness window of Barker et al."
+            << " (2015) does not apply" << exit(FatalError);
+    }
+
+    // The discriminant is positive (ill-posed) at very low and very high I
+    // and negative in between: bracket both roots on a log grid, then bisect.
     const label n = 400;
     const scalar lmin = -8, lmax = 4;
     Pair<scalar> w(-1, -1);

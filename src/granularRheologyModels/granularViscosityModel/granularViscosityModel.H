@@ -39,7 +39,14 @@ Description
     \f[
         4\nu^2 - 4\nu + \mu^2(1 - \nu/2)^2 < 0, \qquad \nu = I\mu'(I)/\mu
     \f]
-    evaluated with the plain law of the same coefficients.
+    evaluated with the plain law mu_s + dmu I/(I0 + I) of the model's own
+    coefficients: muI and BarkerGray give theirs (muS, deltaMu, I0 of
+    <law>Coeffs) through setWellPosednessLaw().  A law that does not call
+    it has no mu(I) window (Newtonian: a constant viscosity, the criterion
+    does not apply): illPosed() is false everywhere and wellPosedWindow()
+    stops with an error.  For mu_s 0.4, dmu 0.28, I0 0.4 the window is
+    0.0307 < I < 1.078; for Jop et al.'s (2006) glass beads, mu_s 0.38,
+    dmu 0.26, I0 0.279, it is 0.0191 < I < 0.863 (Test-granularRheology).
 
 Usage
     In constant/granularProperties:
@@ -114,13 +121,19 @@ protected:
         //- Viscosity floor
         dimensionedScalar etaMin_;
 
-        //- Plain mu(I) coefficients used by the well-posedness check
+        //- Has the law a plain mu(I) for the well-posedness check?
+        bool hasWellPosednessLaw_;
+
+        //- Plain mu(I) coefficients of the well-posedness check: the
+        //  model's own (setWellPosednessLaw); unused without a mu(I)
         scalar wpMuS_, wpDeltaMu_, wpI0_;
 
 
     // Protected Member Functions
 
-        //- Set the coefficients used by the well-posedness check
+        //- Set the coefficients used by the well-posedness check (the
+        //  model's muS, deltaMu, I0); without this call the check does not
+        //  apply
         void setWellPosednessLaw(scalar muS, scalar deltaMu, scalar I0);
 
 
@@ -204,10 +217,17 @@ public:
             //- Effective dynamic viscosity [Pa s], capped and floored
             virtual scalar eta(const scalar gammaDot, const scalar p) const;
 
-            //- Is the plain mu(I) law ill-posed at this inertial number?
+            //- Does the Barker et al. (2015) criterion apply (a mu(I) law)?
+            bool hasWellPosednessLaw() const { return hasWellPosednessLaw_; }
+
+            //- Is the plain mu(I) law of the model's coefficients ill-posed
+            //  at this inertial number?  Always false for a law without
+            //  mu(I) (Newtonian)
             bool illPosed(const scalar I) const;
 
-            //- Well-posed window [Imin, Imax] of the plain mu(I) law
+            //- Well-posed window [Imin, Imax] of the plain mu(I) law of
+            //  the model's coefficients ((-1, -1) if there is none; a law
+            //  without mu(I) stops with an error)
             Pair<scalar> wellPosedWindow() const;
 
 

@@ -65,6 +65,17 @@ void Foam::granularViscosityModels::muI::writeData(Ostream& os) const
     os  << "    law    " << type() << nl
         << "    muS " << muS_.value() << ", deltaMu " << deltaMu_.value()
         << ", I0 " << I0_.value() << nl;
+    const Pair<scalar> w(wellPosedWindow());
+    if (w.first() > 0 && w.second() > 0)
+    {
+        os  << "    plain mu(I) well posed for " << w.first() << " < I < "
+            << w.second() << " (Barker et al. 2015)" << nl;
+    }
+    else
+    {
+        os  << "    plain mu(I) ill-posed for all I (Barker et al. 2015)"
+            << nl;
+    }
     granularViscosityModel::writeData(os);
 }
 

@@ -31,7 +31,9 @@ Description
 
     with the viscosity capped at etaMax, floored at etaMin and the pressure
     clipped at zero (see granularViscosityModel).  I -> 0 gives mu_s (a yield
-    stress), I -> infinity gives mu_s + deltaMu.
+    stress), I -> infinity gives mu_s + deltaMu.  The ill-posedness
+    indicator (illPosed, Barker et al. 2015) uses these muS, deltaMu and
+    I0; the start-up log prints the well-posed window they give.
 
 Usage
     \table

@@ -22,7 +22,9 @@ Description
     Unit tests of libgranularRheologyModels: mu(I) values and limits, the
     eta_max cap and floor, pressure clipping, the partially regularised law
     against plain mu(I) inside the well-posed window, the well-posed window
-    against Barker et al. (2015), and bad input.
+    against Barker et al. (2015) computed from each model's own
+    coefficients (two coefficient sets, by hand), none for Newtonian, and
+    bad input.
 
 \*---------------------------------------------------------------------------*/
 
@@ -84,9 +86,76 @@ int main()
         const Pair<scalar> w = m->wellPosedWindow();
         close("muI: well-posed window lower end 0.031", w.first(), 0.031, 0.02);
         close("muI: well-posed window upper end 1.08", w.second(), 1.08, 0.02);
+        close("muI: window lower end = the root by hand 0.030677832304737",
+            w.first(), 0.030677832304737, 1e-9);
+        close("muI: window upper end = the root by hand 1.0778630471071",
+            w.second(), 1.0778630471071, 1e-9);
         check("muI: ill-posed at I = 1e-3 and I = 3",
             m->illPosed(1e-3) && m->illPosed(3.0), "not flagged");
         check("muI: well-posed at I = 0.1", !m->illPosed(0.1), "flagged");
+    }
+
+    // --- The window comes from the model's own coefficients -----------------
+    // With t = I/(I0 + I): mu = muS + dMu t and I mu' = dMu t (1 - t), so
+    // mu^2 times the discriminant, 4 s^2 - 4 mu s + mu^2 (mu - s/2)^2 with
+    // s = dMu t (1 - t), is a polynomial of degree 6 in t.  Its two roots in
+    // (0, 1), mapped back by I = I0 t/(1 - t), are the window's ends:
+    //   muS 0.4,  dMu 0.28, I0 0.4:   I = 0.030677832304737, 1.0778630471071
+    //   muS 0.38, dMu 0.26, I0 0.279 (Jop et al. 2006, glass beads):
+    //                                 I = 0.019127995222828, 0.86337539598236
+    // (numpy polyroots, refined by bisection of the discriminant in I)
+    {
+        const string jop("muS 0.38; deltaMu 0.26; I0 0.279;");
+        for (const word law : {"muI", "BarkerGray"})
+        {
+            IStringStream is
+            (
+                "granularViscosityModel " + law + "; d 538e-6; rhoP 2500;"
+                " etaMax 50; " + law + "Coeffs { " + jop + " }"
+            );
+            autoPtr<granularViscosityModel> m =
+                granularViscosityModel::New(dictionary(is));
+            const Pair<scalar> w = m->wellPosedWindow();
+            close(law + ": window of muS 0.38, dMu 0.26, I0 0.279, lower end",
+                w.first(), 0.019127995222828, 1e-9);
+            close(law + ": window of muS 0.38, dMu 0.26, I0 0.279, upper end",
+                w.second(), 0.86337539598236, 1e-9);
+            check(law + ": illPosed follows the model's window (0.025 well"
+                " posed, 0.015 and 0.95 ill-posed; 0.4/0.28/0.4 would not)",
+                !m->illPosed(0.025) && m->illPosed(0.015) && m->illPosed(0.95)
+             && m->hasWellPosednessLaw(), "wrong flags");
+        }
+        autoPtr<granularViscosityModel> bg = granularViscosityModel::New
+        (
+            granularDict("BarkerGray")
+        );
+        close("BarkerGray: I_N defaults to its own window's lower end",
+            refCast<const granularViscosityModels::BarkerGray>(bg()).IN(),
+            0.030677832304737, 1e-9);
+
+        // Independently of the library's discriminant: I mu'/mu from the
+        // law's mu() by central differences changes the sign of the
+        // criterion at the ends of the window
+        IStringStream is
+        (
+            "granularViscosityModel muI; d 538e-6; rhoP 2500; etaMax 50;"
+            " muICoeffs { " + jop + " }"
+        );
+        autoPtr<granularViscosityModel> m =
+            granularViscosityModel::New(dictionary(is));
+        auto crit = [&](scalar I)
+        {
+            const scalar h = 1e-6*I;
+            const scalar mu = m->mu(I);
+            const scalar nu = I*(m->mu(I + h) - m->mu(I - h))/(2*h)/mu;
+            return 4*nu*nu - 4*nu + mu*mu*sqr(1 - nu/2);
+        };
+        check("muI: criterion from mu() by differences > 0 just outside,"
+            " < 0 just inside both ends",
+            crit(0.019127995222828*0.999) > 0
+         && crit(0.019127995222828*1.001) < 0
+         && crit(0.86337539598236*0.999) < 0
+         && crit(0.86337539598236*1.001) > 0, "no sign change");
     }
 
     // --- BarkerGray: equals mu(I) in the window, regular below --------------
@@ -131,6 +200,12 @@ int main()
         autoPtr<granularViscosityModel> m =
             granularViscosityModel::New(granularDict("Newtonian"));
         close("Newtonian: constant eta", m->eta(123, 456), 2, 1e-15);
+        check("Newtonian: no mu(I), never flagged ill-posed",
+            !m->hasWellPosednessLaw() && !m->illPosed(1e-6)
+         && !m->illPosed(0.1) && !m->illPosed(100), "flagged");
+        expectFatal("Newtonian: wellPosedWindow() does not apply",
+            [&](){ m->wellPosedWindow(); },
+            {"Newtonian", "has no mu(I)", "does not apply"});
     }
 
     // --- Bad input -----------------------------------------------------------

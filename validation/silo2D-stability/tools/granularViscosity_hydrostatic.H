@@ -1,20 +1,10 @@
 // VARIANT (diagnostic): viscosity from a hydrostatic pressure
 // pHyd = rhoG |g| (z_s - z), z_s = highest cell centre with alpha > 0.5 (global)
+// (granularHydrostatics::pressure of libgranularMixture without the alpha
+// weighting, the formula this variant used when the study was made)
 {
-    const vector gHat(g.value()/max(mag(g.value()), SMALL));
-    const scalarField hC(-(mesh.C().primitiveField() & gHat));
-    scalar hs = -GREAT;
-    forAll(alpha1, celli)
-    {
-        if (alpha1[celli] > 0.5) { hs = max(hs, hC[celli]); }
-    }
-    reduce(hs, maxOp<scalar>());
     volScalarField pHyd("pHyd", 0*p);
-    forAll(pHyd, celli)
-    {
-        pHyd[celli] = rhoG.value()*mag(g.value())*max(hs - hC[celli], 0);
-    }
-    pHyd.correctBoundaryConditions();
+    granularHydrostatics::pressure(pHyd, alpha1, g, rhoG, false);
 
     const volScalarField gammaDot(std::sqrt(2.0)*mag(symm(fvc::grad(U))));
     const tmp<volScalarField> tetaG(rheology->eta(gammaDot, pHyd));

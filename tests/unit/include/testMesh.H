@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | granularDarcyFoam: gas-assisted silo discharge
+   \\    /   O peration     | on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 granularDarcyFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of granularDarcyFoam, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Description
+    A small box mesh of nx x ny x nz equal hexahedra, built in memory (no
+    case directory is read or written), for unit tests of field-level
+    library code: a Time without controlDict and an fvMesh with one wall
+    patch "walls" holding every boundary face.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef testMesh_H
+#define testMesh_H
+
+#include "fvMesh.H"
+#include "Time.H"
+#include "cellShape.H"
+#include "cellModel.H"
+#include "wallPolyPatch.H"
+
+namespace unitTest
+{
+
+//- Time for in-memory meshes (nothing is read)
+inline Foam::autoPtr<Foam::Time> testTime()
+{
+    return Foam::autoPtr<Foam::Time>
+    (
+        new Foam::Time(Foam::fileName("/tmp"), Foam::fileName("gdfUnitTest"),
+            "system", "constant", false, false)
+    );
+}
+
+//- Box [0, L.x] x [0, L.y] x [0, L.z] of nx x ny x nz hexahedra
+inline Foam::autoPtr<Foam::fvMesh> boxMesh
+(
+    const Foam::Time& runTime,
+    const Foam::label nx,
+    const Foam::label ny,
+    const Foam::label nz,
+    const Foam::vector& L
+)
+{
+    using namespace Foam;
+
+    auto pid = [=](label i, label j, label k)
+    {
+        return i + (nx + 1)*(j + (ny + 1)*k);
+    };
+
+    pointField pts((nx + 1)*(ny + 1)*(nz + 1));
+    for (label k = 0; k <= nz; ++k)
+    for (label j = 0; j <= ny; ++j)
+    for (label i = 0; i <= nx; ++i)
+    {
+        pts[pid(i, j, k)] =
+            vector(L.x()*i/nx, L.y()*j/ny, L.z()*k/nz);
+    }
+
+    const cellModel& hex = cellModel::ref(cellModel::HEX);
+    cellShapeList shapes(nx*ny*nz);
+    label c = 0;
+    for (label k = 0; k < nz; ++k)
+    for (label j = 0; j < ny; ++j)
+    for (label i = 0; i < nx; ++i)
+    {
+        shapes[c++] = cellShape
+        (
+            hex,
+            labelList
+            ({
+                pid(i, j, k), pid(i+1, j, k), pid(i+1, j+1, k), pid(i, j+1, k),
+                pid(i, j, k+1), pid(i+1, j, k+1), pid(i+1, j+1, k+1),
+                pid(i, j+1, k+1)
+            })
+        );
+    }
+
+    // Topology from the shapes (all boundary faces in one default patch)
+    const polyMesh pm
+    (
+        IOobject("gdfUnitPolyMesh", runTime.timeName(), runTime,
+            IOobject::NO_READ, IOobject::NO_WRITE, false),
+        pointField(pts),
+        shapes,
+        faceListList(),
+        wordList(),
+        PtrList<dictionary>(),
+        "walls",
+        wallPolyPatch::typeName
+    );
+
+    autoPtr<fvMesh> meshPtr
+    (
+        new fvMesh
+        (
+            IOobject(fvMesh::defaultRegion, runTime.timeName(), runTime,
+                IOobject::NO_READ, IOobject::NO_WRITE),
+            pointField(pm.points()),
+            faceList(pm.faces()),
+            labelList(pm.faceOwner()),
+            labelList(pm.faceNeighbour())
+        )
+    );
+    List<polyPatch*> patches(1);
+    patches[0] = new wallPolyPatch
+    (
+        "walls",
+        pm.nFaces() - pm.nInternalFaces(),
+        pm.nInternalFaces(),
+        0,
+        meshPtr().boundaryMesh(),
+        wallPolyPatch::typeName
+    );
+    meshPtr().addFvPatches(patches);
+    return meshPtr;
+}
+
+} // End namespace unitTest
+
+#endif
+
+// ************************************************************************* //
