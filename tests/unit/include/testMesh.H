@@ -31,6 +31,8 @@ Description
 #include "cellShape.H"
 #include "cellModel.H"
 #include "wallPolyPatch.H"
+#include "HashTable.H"
+#include "DynamicList.H"
 
 namespace unitTest
 {
@@ -90,17 +92,46 @@ inline Foam::autoPtr<Foam::fvMesh> boxMesh
         );
     }
 
-    // Topology from the shapes (all boundary faces in one default patch)
+    // The boundary faces: the cell faces that belong to one cell only.
+    // Key of a face independent of its orientation and first vertex: its
+    // labels starting at the smallest, in the direction of the smaller
+    // neighbour
+    auto key = [](const face& f)
+    {
+        const label n = f.size(), m = findMin(f);
+        const bool fwd = f[(m + 1) % n] < f[(m + n - 1) % n];
+        face k(n);
+        forAll(k, j) { k[j] = f[fwd ? (m + j) % n : (m + n - j) % n]; }
+        return k;
+    };
+    HashTable<label, face, face::Hash<>> nUse;
+    for (const cellShape& s : shapes)
+    {
+        for (const face& f : s.faces()) { nUse(key(f)) += 1; }
+    }
+    DynamicList<face> bFaces;
+    for (const cellShape& s : shapes)
+    {
+        for (const face& f : s.faces())
+        {
+            if (nUse[key(f)] == 1) { bFaces.append(f); }
+        }
+    }
+    PtrList<dictionary> patchDicts(1);
+    patchDicts.set(0, new dictionary());
+    patchDicts[0].add("type", wallPolyPatch::typeName);
+
+    // Topology from the shapes (every boundary face in the patch walls)
     const polyMesh pm
     (
         IOobject("gdfUnitPolyMesh", runTime.timeName(), runTime,
             IOobject::NO_READ, IOobject::NO_WRITE, false),
         pointField(pts),
         shapes,
-        faceListList(),
-        wordList(),
-        PtrList<dictionary>(),
-        "walls",
+        faceListList(1, faceList(bFaces)),
+        wordList(1, "walls"),
+        patchDicts,
+        "defaultFaces",
         wallPolyPatch::typeName
     );
 
