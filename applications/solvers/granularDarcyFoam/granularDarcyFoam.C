@@ -65,10 +65,11 @@ Description
                                       Forchheimer), permeabilityModel,
                                       zetaInf
         system/controlDict          | maxCo, maxAlphaCo, maxDeltaT and
-                                      minDeltaT (the stability guard: the
-                                      run stops with its last step written
-                                      when deltaT would fall below it;
-                                      default 1e-8 s)
+                                      the stability guard (stabilityGuard.H):
+                                      minDeltaT (default 1e-8 s) and
+                                      maxCoRatio (default 10); a tripped run
+                                      keeps its state as <time>.unstable
+                                      and stops with a fatal error
         system/fvSolution PIMPLE    | pressureCoupling (projection, PISO;
                                       default projection),
                                       hydrostaticInitialisation (default
@@ -168,18 +169,38 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
-    if (stabilityGuardTripped)
+    if (!stabilityGuardReason.empty())
     {
+        // the state reached, function-object fields included, set apart
+        const fileName dir(runTime.timePath());
+        stabilityGuardDir = dir + ".unstable";
+        for (label n = 1; exists(stabilityGuardDir); ++n)
+        {
+            stabilityGuardDir = dir + ".unstable." + Foam::name(n);
+        }
+        mv(dir, stabilityGuardDir);
+
+        // the latest regular write, from which a restart starts
+        instantList times(runTime.times());
+        word lastGood("none (only the initial fields)");
+        for (const instant& t : times)
+        {
+            if (t.value() < runTime.value() - 0.5*runTime.deltaTValue())
+            {
+                lastGood = t.name();
+            }
+        }
         FatalErrorInFunction
-            << "the run became unstable at t = " << runTime.timeName()
-            << " s: the time step fell below minDeltaT = " << minDeltaT
-            << " s (" << runTime.controlDict().name() << ")." << nl
-            << "    The last completed step is written as time "
-            << runTime.timeName() << ", with finite fields: restart"
-            << " from it once the cause is changed (the time step, the"
-            << " mesh or the model coefficients; validation/stabilityMap"
-            << " and validation/dilatancy list what fails where)."
-            << exit(FatalError);
+            << "the run became unstable: " << stabilityGuardReason
+            << " at t = " << runTime.timeName() << " s (the guard's entries"
+            << " minDeltaT and maxCoRatio are in "
+            << runTime.controlDict().name() << ")." << nl
+            << "    The state it reached is kept as "
+            << stabilityGuardDir.name() << "; the latest regular write, "
+            << lastGood << ", is where a restart starts from, once the"
+            << " cause is changed (time step, mesh or model coefficients;"
+            << " validation/stabilityMap and validation/dilatancy list what"
+            << " fails where)." << exit(FatalError);
     }
 
     Info<< "End\n" << endl;

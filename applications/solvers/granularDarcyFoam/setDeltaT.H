@@ -8,17 +8,31 @@ if (adjustTimeStep)
 
     const scalar newDeltaT = min(deltaTFact*runTime.deltaTValue(), maxDeltaT);
 
-    // The stability guard (stabilityGuard.H): stop with the last completed
-    // step written instead of marching on to a floating-point exception
+    // The stability guard (stabilityGuard.H): stop, keeping the state
+    // reached apart as <time>.unstable, instead of marching on to a
+    // floating-point exception or writing non-physical fields as the
+    // latest time
     if (newDeltaT < minDeltaT)
     {
-        stabilityGuardTripped = true;
-        Info<< nl << "Stability guard: deltaT " << newDeltaT
-            << " s < minDeltaT " << minDeltaT << " s (Courant number "
-            << CoNum << ", alpha Courant number " << alphaCoNum
-            << "); writing time " << runTime.timeName() << " and stopping"
-            << nl << endl;
+        stabilityGuardReason =
+            "the time step would fall to " + Foam::name(newDeltaT)
+          + " s, below minDeltaT " + Foam::name(minDeltaT) + " s";
+    }
+    else if (CoNum > maxCoRatio*maxCo || alphaCoNum > maxCoRatio*maxAlphaCo)
+    {
+        stabilityGuardReason =
+            "the Courant number jumped to " + Foam::name(CoNum)
+          + " (alpha " + Foam::name(alphaCoNum) + "), more than maxCoRatio "
+          + Foam::name(maxCoRatio) + " times its limit "
+          + Foam::name(maxCo);
+    }
+    if (!stabilityGuardReason.empty())
+    {
         runTime.writeAndEnd();
+        Info<< nl << "Stability guard: " << stabilityGuardReason
+            << " at t = " << runTime.timeName() << " s; its state is kept as "
+            << runTime.timeName() << ".unstable and the run stops" << nl
+            << endl;
         continue;                   // runTime.run() closes the records
     }
 
