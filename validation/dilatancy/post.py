@@ -165,7 +165,8 @@ def q_of(name):
     window closed, the mean Q_i over its last 20 ms (marked)"""
     r = byname.get(name)
     if r and r.get("Q"):
-        return float(r["Q"]), ""
+        return float(r["Q"]), ("" if r.get("rc") == "0" else
+                               f" (rc {r['rc']}: stopped by the stability guard; Q of its steady window)")
     f = os.path.join(runs, name, "postProcessing/orificeMassFlow/0/orificeMassFlow.dat")
     if not os.path.exists(f):
         return None, ""

@@ -19,8 +19,6 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   pred   : every point again with the calibrated b (B_CAL)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
   meshnone : the same three axi meshes without dilatancy, today's numerics
-  filter : the mesh study (axi dx 2/1/0.5 mm, 12 L/min) and the open top
-           (dx 1) with the shear rate filtered over FILTER_L (default 2e-3 m)
   mesh3D : row 1 in 3D at 12 L/min, b 0.7: dx/refine 6/3 and 3/1.5 mm
            (default 4/2)
   tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
@@ -144,13 +142,6 @@ if "meshnone" in want:
     for dx in (2, 1, 0.5):
         jobs.append(dict(name=f"meshnone-row1-q12-dx{dx}", row="row1", qlpm=12,
                          dil=False, args=("-dx", str(dx))))
-if "filter" in want:
-    fl = float(os.environ.get("FILTER_L", "2e-3"))
-    for dx in (2, 1, 0.5):
-        jobs.append(dict(name=f"filter{fl:g}-row1-q12-dx{dx}", row="row1", qlpm=12,
-                         coeffs=dict(b=0.7, shearRateFilterLength=fl), args=("-dx", str(dx))))
-    jobs.append(dict(name=f"filter{fl:g}-row1-open", row="row1", qlpm=0, top_bc="open",
-                     coeffs=dict(b=0.7, shearRateFilterLength=fl), endTime=0.16))
 if "mesh3D" in want:
     for dx in (6, 3):
         jobs.append(dict(name=f"mesh3D-row1-q12-dx{dx}", row="row1-3D", qlpm=12,

@@ -10,25 +10,7 @@
 // leaves the physics, and any steady state, unchanged.
 if (dilatant)
 {
-    volScalarField gammaDot(std::sqrt(2.0)*mag(symm(fvc::grad(U))));
-    if (dilatancy->filterLength() > 0)
-    {
-        // Helmholtz filter over the length l: the shear rate that the law
-        // sees cannot sharpen below l as the mesh is refined
-        const dimensionedScalar l2
-        (
-            "l2", dimArea, sqr(dilatancy->filterLength())
-        );
-        volScalarField gammaDotFilter
-        (
-            IOobject("gammaDotFilter", runTime.timeName(), mesh),
-            gammaDot,
-            zeroGradientFvPatchScalarField::typeName
-        );
-        solve(fvm::Sp(dimensionedScalar("one", dimless, 1.0), gammaDotFilter)
-            - fvm::laplacian(l2, gammaDotFilter) == gammaDot);
-        gammaDot = max(gammaDotFilter, dimensionedScalar(gammaDot.dimensions(), Zero));
-    }
+    const volScalarField gammaDot(std::sqrt(2.0)*mag(symm(fvc::grad(U))));
     const volScalarField In(rheology->I(gammaDot, p));
     const tmp<volScalarField> tS
     (

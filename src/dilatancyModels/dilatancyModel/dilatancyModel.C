@@ -41,8 +41,7 @@ Foam::dilatancyModel::dilatancyModel
     coeffs_(checkedEntries::coeffsDict(dict, type + "Coeffs")),
     phib_(phib),
     relaxationTime_(0),
-    poreGasSource_(true),
-    filterLength_(0)
+    poreGasSource_(true)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
     // the coefficients then come from their defaults
@@ -55,9 +54,6 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
-    filterLength_ = checkedEntries::getOrDefault(coeffs_,
-        "shearRateFilterLength", dimLength, 0,
-        checkedEntries::nonNegative()).value();
 
 }
 

@@ -109,9 +109,6 @@ protected:
         //- Is the dilation the source of the pore-pressure equation?
         bool poreGasSource_;
 
-        //- Length of the Helmholtz filter of the shear rate [m] (0: none)
-        scalar filterLength_;
-
 
 public:
 
@@ -180,11 +177,6 @@ public:
             //- Does the dilation draw gas in (div(K grad p_f) = div(u_p))?
             //  (poreGasSource, default yes; no only to study its effect)
             bool poreGasSource() const { return poreGasSource_; }
-
-            //- Length l of the Helmholtz filter (1 - l^2 lap) gammaDot_f =
-            //  gammaDot through which the solver feeds the shear rate to
-            //  the law (shearRateFilterLength, default 0: unfiltered)
-            scalar filterLength() const { return filterLength_; }
 
             //- Floor of the packing fraction
             virtual scalar phiMin() const = 0;
@@ -256,11 +248,7 @@ public:
         //- Names of the coefficients the model reads from <type>Coeffs
         virtual wordList coeffNames() const
         {
-            return wordList
-            ({
-                "dilatationRelaxationTime", "poreGasSource",
-                "shearRateFilterLength"
-            });
+            return wordList({"dilatationRelaxationTime", "poreGasSource"});
         }
 
         //- Print the model and its coefficients
