@@ -7,6 +7,8 @@ tutorials (the tutorials themselves are not changed).
     validation/timeToAnswer/run.py [NAME ...]     # default: all runs
     validation/timeToAnswer/run.py -list
     validation/timeToAnswer/run.py -collect       # rebuild results.csv
+    validation/timeToAnswer/run.py -tutorials [old|default|dilOld|...]
+                                    # every tutorial, default against old
 
 Runs go to run/timeToAnswer/<name> (git-ignored); rows are merged into
 validation/timeToAnswer/results.csv; post.py draws the chart.
@@ -89,7 +91,7 @@ RUNS = {
 
 KEYS = ["name", "case", "what", "rc", "cells", "steps", "cpu", "wall",
         "endTime", "steadyStop", "stopTime", "stopSpread", "found", "Q",
-        "QHalvesDiff", "QModel", "pfSolves", "pfIters", "picard"]
+        "QHalvesDiff", "QModel", "pfSolves", "pfIters", "picard", "load", "itU"]
 
 
 def extra(case):
@@ -107,6 +109,9 @@ def extra(case):
         its = [int(x) for x in re.findall(r"Solving for pf,.*No Iterations (\d+)", txt)]
         res["pfSolves"] = len(its)
         res["pfIters"] = sum(its)
+        itu = [int(x) for x in re.findall(r"Solving for U[xyz],.*No Iterations (\d+)", txt)]
+        nst = len(re.findall(r"^Time = ", txt, flags=re.M))
+        res["itU"] = round(sum(itu)/nst, 1) if nst else ""
         pic = [int(x) for x in re.findall(r"Forchheimer\): (\d+) Picard", txt)]
         res["picard"] = round(sum(pic)/len(pic), 2) if pic else ""
         if not res.get("endTime"):
@@ -119,7 +124,10 @@ def collect(out):
     """Rows of every finished run directory (two run.py may run at once:
     the CSV is rebuilt from the directories, not merged)."""
     rows = []
-    for n, (src, args, ed, what) in RUNS.items():
+    allruns = dict(RUNS)
+    allruns.update({n: (os.path.join(top, "tutorials", *v[0].split("/")), v[1], v[2], v[3])
+                    for n, v in TUTRUNS.items()})
+    for n, (src, args, ed, what) in allruns.items():
         case = os.path.join(RUN, n)
         log = os.path.join(case, "log.granularDarcyFoam")
         if not os.path.exists(log) or "\nEnd\n" not in open(log).read():
@@ -140,9 +148,109 @@ def collect(out):
             mm = re.search(r"cells:\s+(\d+)", open(cm).read())
             r["cells"] = mm.group(1) if mm else ""
         r["rc"] = 0
+        lf = os.path.join(case, "load")
+        if os.path.exists(lf):
+            r["load"] = "-".join(open(lf).read().split()[:2])
         r.update(extra(case))
         rows.append(r)
     merge_csv(out, rows, KEYS)
+
+
+
+# ---------------------------------------------------------------- tutorials
+# Every tutorial at its default settings against the settings before issue
+# 12 ("old"): maxCo 0.2, fixed end time 0.2 s without steadyStop, PCG/DIC pf
+# at 1e-10 relTol 0 (no pfFinal), ForchheimerTolerance 1e-6 (and the
+# solver's default minForchheimerIter 2), U as it was (PBiCGStab/DILU 1e-8
+# relTol 0).  The case is made with the tutorial's own siloCase options
+# (read from its Allrun), then edited, then the solver runs: the
+# tutorials are not changed.
+TUTORIALS = ["cylinderBottomDisk/axi", "cylinderBottomDisk/3D", "cylinderLateralDisk",
+             "cylinderLateralSlot", "boxBottomSlot/2D", "boxBottomSlot/3D",
+             "boxLateralSlot/2D", "boxLateralSlot/3D"]
+U_OLD = '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-8; relTol 0; }'
+OLD_EDITS = [
+    ("system/controlDict", r"^\s*steadyStop .*\n", ""),
+    ("system/controlDict", r"^maxCo\s+.*;", "maxCo           0.2;"),
+    ("system/controlDict", r"^maxAlphaCo\s+.*;", "maxAlphaCo      0.2;"),
+    ("system/fvSolution", r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}",
+     "    pf { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }"),
+    ("system/fvSolution", r'^\s*"U\.\*" \{.*\}.*$', "    " + U_OLD),
+    ("constant/gasProperties", r"^ForchheimerTolerance\s+.*;", "ForchheimerTolerance 1e-6;"),
+    ("constant/gasProperties", r"^minForchheimerIter\s+.*\n", ""),
+]
+
+
+def tutorial_options(tut):
+    """dx, refine and the siloCase options of a tutorial's Allrun."""
+    d = os.path.join(top, "tutorials", *tut.split("/"))
+    txt = open(os.path.join(d, "Allrun")).read()
+    m = re.search(r"^dx=(\S*) refine=(\S*)", txt, flags=re.M)
+    dx, refine = m.group(1), m.group(2) or m.group(1)
+    m = re.search(r'^siloTutorial "\$@" -- (.*?) \|\| exit 1', txt, flags=re.M)
+    return d, ["-dx", dx, "-refine", refine] + m.group(1).split()
+
+
+def run_tut(name, tut, extra, ed, what):
+    """Make the tutorial's case with siloCase (its options + extra), apply
+    the regex edits ed [(file, pattern, replacement)], run the solver."""
+    import shutil, subprocess, time
+    src, opts = tutorial_options(tut)
+    case = os.path.join(RUN, name)
+    shutil.rmtree(case, ignore_errors=True)
+    os.makedirs(RUN, exist_ok=True)
+    with open(os.path.join(RUN, name + ".siloCase.log"), "w") as f:
+        rc = subprocess.run(["siloCase", "-case", case] + opts + list(extra),
+                            stdout=f, stderr=subprocess.STDOUT).returncode
+    if rc:
+        print(name, "siloCase failed", flush=True)
+        return
+    for fn, pat, rep in ed:
+        p = os.path.join(case, fn)
+        t = open(p).read()
+        t = re.sub(pat, rep, t, flags=re.M)
+        open(p, "w").write(t)
+    load = os.getloadavg()[0]
+    t0 = time.time()
+    with open(os.path.join(case, "log.granularDarcyFoam"), "w") as f:
+        rc = subprocess.run(["granularDarcyFoam", "-case", case], stdout=f,
+                            stderr=subprocess.STDOUT).returncode
+    open(os.path.join(case, "load"), "w").write(
+        f"{load:.1f} {os.getloadavg()[0]:.1f} {time.time() - t0:.1f}\n")
+    print(name, "exit", rc, flush=True)
+
+
+def tut_name(tut, kind):
+    return "tut_" + tut.replace("/", "_") + "_" + kind
+
+
+TUTRUNS = {}
+for _t in TUTORIALS:
+    TUTRUNS[tut_name(_t, "old")] = (_t, [], OLD_EDITS, "old: maxCo 0.2, PCG pf, FT 1e-6, end 0.2 s")
+    TUTRUNS[tut_name(_t, "default")] = (_t, [], [], "default: steadyStop, GAMG pf, FT 1e-4")
+# the U solve (validation/scaling): today's template U (relTol 0, "pre"),
+# relTol 1e-3 ("urel"), and with pfFinal relTol 1e-3 too ("urelpf")
+U_REL = '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-8; relTol 1e-3; }'
+PF_REL = ("    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; }\n"
+          "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; }")
+for _t in ("cylinderBottomDisk/axi", "cylinderBottomDisk/3D"):
+    _u = ("system/fvSolution", r'^\s*"U\.\*" \{.*\}.*$', "    " + U_OLD)
+    _r = ("system/fvSolution", r'^\s*"U\.\*" \{.*\}.*$', "    " + U_REL)
+    _p = ("system/fvSolution", r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}", PF_REL)
+    TUTRUNS[tut_name(_t, "pre")] = (_t, [], [_u], "default before the U change (U relTol 0)")
+    TUTRUNS[tut_name(_t, "urel")] = (_t, [], [_r], "default, U relTol 1e-3")
+    TUTRUNS[tut_name(_t, "urelpf")] = (_t, [], [_r, _p], "default, U relTol 1e-3, pfFinal relTol 1e-3")
+# dilatancy on (the axi tutorial has it by default; here a 3D one too)
+for _t in ("cylinderBottomDisk/3D",):
+    TUTRUNS[tut_name(_t, "dilOld")] = (_t, ["-dilatancy", "PailhaPouliquen"], OLD_EDITS,
+                                       "old, dilatancy PailhaPouliquen")
+    TUTRUNS[tut_name(_t, "dilDefault")] = (_t, ["-dilatancy", "PailhaPouliquen"], [],
+                                           "default, dilatancy PailhaPouliquen")
+for _t in ("cylinderBottomDisk/axi",):
+    TUTRUNS[tut_name(_t, "noDilOld")] = (_t, ["-dilatancy", "none"], OLD_EDITS,
+                                         "old, dilatancy none")
+    TUTRUNS[tut_name(_t, "noDilDefault")] = (_t, ["-dilatancy", "none"], [],
+                                             "default, dilatancy none")
 
 
 def main(argv):
@@ -150,12 +258,25 @@ def main(argv):
     if argv[:1] == ["-list"]:
         for k, v in RUNS.items():
             print(f"{k:18s} {v[3]}")
+        for k, v in TUTRUNS.items():
+            print(f"{k:40s} {v[3]}")
         return
     if argv[:1] == ["-collect"]:
         collect(out)
         return
+    if argv[:1] == ["-tutorials"]:
+        kinds = argv[1:] or ["old", "default"]
+        for n, (tut, extra_, ed, what) in TUTRUNS.items():
+            if any(n.endswith("_" + k) for k in kinds):
+                run_tut(n, tut, extra_, ed, what)
+                collect(out)
+        return
     names = argv or list(RUNS)
     for n in names:
+        if n in TUTRUNS:
+            run_tut(n, *TUTRUNS[n])
+            collect(out)
+            continue
         src, args, ed, what = RUNS[n]
         case = os.path.join(RUN, n)
         run_tutorial(src, case, ed, args,
