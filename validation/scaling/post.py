@@ -39,7 +39,7 @@ for r in rows:
     for k in ks:
         r["c" + k[1:]] = fnum(r, k)/tot*fnum(r, "cpuPerStep") if tot > 0 else float("nan")
 
-serial = [r for r in rows if r["ranks"] == "1"]
+serial = [r for r in rows if r["ranks"] == "1" and "-par" not in r["name"]]
 settings = []
 for r in serial:
     if r["settings"] not in settings:
@@ -73,15 +73,16 @@ lines.append("")
 
 par = [r for r in rows if r["ranks"] == "2"]
 if par:
-    lines += ["## 2 MPI ranks against 1 (same case, scotch)", "",
-              "| run | cells | solver CPU 1 rank [s] | wall 1 rank [s] | CPU 2 ranks [s] | wall 2 ranks [s] | speed-up (wall) | load | Q 1 / 2 ranks [g/s] |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines += ["## 2 MPI ranks against 1 (same case, simple decomposition in z: scotch is a stub in Debian's v1912)", "",
+              "| run | cells | 1 rank: CPU / clock per step [s] | 2 ranks: CPU / clock per step [s] | speed-up (clock per step) | load 1 / 2 ranks | Q 1 / 2 ranks [g/s] |",
+              "| --- | --- | --- | --- | --- | --- | --- |"]
     for p in par:
         s = next((r for r in rows if r["name"] == p["name"].replace("-np2", "")), None)
         if s is None:
             continue
-        lines.append(f"| {p['name']} | {p['cells']} | {s['cpu']} | {s['wall']} | {p['cpu']} | "
-                     f"{p['wall']} | {fnum(s, 'wall')/fnum(p, 'wall'):.2f} | {s['load']} / {p['load']} | "
+        lines.append(f"| {p['name']} | {p['cells']} | {s['cpuPerStep']} / {s['clockPerStep']} | "
+                     f"{p['cpuPerStep']} / {p['clockPerStep']} | "
+                     f"{fnum(s, 'clockPerStep')/fnum(p, 'clockPerStep'):.2f} | {s['load']} / {p['load']} | "
                      f"{1000*fnum(s, 'Q'):.4f} / {1000*fnum(p, 'Q'):.4f} |")
     lines.append("")
 

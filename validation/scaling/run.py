@@ -9,7 +9,7 @@ OpenFOAM's profiling on.  For each run: cells, steps, solver CPU per step
 (Ux/Uy/Uz, p_rgh, pf) and the profiled time of each solve.
 
     validation/scaling/run.py [-settings NAME] [-steps N] [LEVEL ...]
-    validation/scaling/run.py -parallel [-settings NAME] LEVEL   # 1 and 2 ranks
+    validation/scaling/run.py -parallel [-settings NAME] LEVEL   # 1 and 2 ranks (simple in z)
     validation/scaling/run.py -list
 
 LEVEL is dx6 / dx4 / dx3 / dx2 (dx/refine 6/3, 4/2, 3/1.5, 2/1 mm).
@@ -45,7 +45,7 @@ SETTINGS = {
 }
 
 KEYS = ["name", "level", "settings", "ranks", "cells", "steps", "deltaT", "CoMax",
-        "cpu", "cpuPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",
+        "cpu", "cpuPerStep", "clockPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",
         "tU", "tp_rgh", "tpf", "talpha", "tOther"]
 
 
@@ -111,6 +111,8 @@ def parse(case, row):
     ex = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.]+) s", txt, flags=re.M)]
     row["steps"] = steps
     row["cpu"] = ex[-1] if ex else ""
+    ck = [float(x) for x in re.findall(r"^ExecutionTime = [0-9.]+ s  ClockTime = ([0-9.]+) s", txt, flags=re.M)]
+    row["clockPerStep"] = round((ck[-1] - ck[0])/(len(ck) - 1), 5) if len(ck) > 1 else ""
     row["cpuPerStep"] = round((ex[-1] - ex[0])/(len(ex) - 1), 5) if len(ex) > 1 else ""
     co = [float(x) for x in re.findall(r"^Courant Number mean: \S+ max: (\S+)", txt, flags=re.M)]
     row["CoMax"] = max(co) if co else ""
@@ -161,7 +163,8 @@ def run(level, settings, steps, ranks=1, tag=""):
         dd = os.path.join(case, "system", "decomposeParDict")
         t = open(dd).read()
         t = re.sub(r"^numberOfSubdomains\s+\d+;", f"numberOfSubdomains {ranks};", t, flags=re.M)
-        t = re.sub(r"^method\s+\w+;", "method          scotch;", t, flags=re.M)
+        # scotch (and metis, kahip) are dummy stubs in Debian's v1912
+        # build: the template's simple decomposition in z stays
         open(dd, "w").write(t)
         sh(["decomposePar"], case, "log.decomposePar")
         rc = sh(["mpirun", "-np", str(ranks), "--oversubscribe", "granularDarcyFoam",

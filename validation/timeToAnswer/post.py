@@ -77,6 +77,43 @@ if dry:
                      f"{100*dq:+.2f} % |")
     lines.append("")
 
+# Every tutorial: default settings against the old ones (run.py -tutorials)
+tuts = []
+for n in rows:
+    if n.startswith("tut_") and n.endswith("_old"):
+        tuts.append(n[len("tut_"):-len("_old")])
+pairs = [("old", "default"), ("dilOld", "dilDefault"), ("noDilOld", "noDilDefault")]
+if tuts:
+    lines += ["## Every tutorial: default settings against the old ones", "",
+              "old = maxCo 0.2, fixed end 0.2 s without steadyStop, PCG/DIC pf 1e-10 relTol 0, "
+              "ForchheimerTolerance 1e-6 (minForchheimerIter 2), U PBiCGStab relTol 0. "
+              "default = the tutorial as siloCase makes it today (steadyStop 0.5 %, GAMG pf "
+              "relTol 0.05 + pfFinal, ForchheimerTolerance 1e-4, minForchheimerIter 1, U relTol "
+              "1e-3, maxCo 0.2). Targets: Q within 1 %, CPU old/default >= 3.", "",
+              "| tutorial | cells | old: steps, CPU [s], Q [g/s] | default: stop [s], steps, CPU [s], Q [g/s] | CPU old / default | Q default - old |",
+              "| --- | --- | --- | --- | --- | --- |"]
+    mk = {"axi": "o", "3D": "s"}
+    seen = set()
+    for base in [b for b in rows]:
+        for po, pd in pairs:
+            if not (base.startswith("tut_") and base.endswith("_" + po)):
+                continue
+            key = base[len("tut_"):-len("_" + po)]
+            o, d = rows[base], rows.get("tut_" + key + "_" + pd)
+            if d is None or (key, po) in seen:
+                continue
+            seen.add((key, po))
+            Qo, Qd, co, cd = f(o, "Q"), f(d, "Q"), f(o, "cpu"), f(d, "cpu")
+            label = key.replace("_", "/") + ("" if po == "old" else f" ({d['what'].split(', ', 1)[-1]})")
+            lines.append(f"| {label} | {o['cells']} | {o['steps']}, {co:.1f}, {1000*Qo:.2f} | "
+                         f"{f(d, 'stopTime') if d.get('stopTime') else f(d, 'endTime'):.4g}, {d['steps']}, "
+                         f"{cd:.1f}, {1000*Qd:.2f} | {co/cd:.2f} | {100*(Qd - Qo)/Qo:+.2f} % |")
+            ax.semilogx(cd, 100*(Qd - Qo)/Qo, "^", color="C2")
+            ax.annotate(label.replace("cylinder", "cyl").replace("Bottom", "B").replace("Lateral", "L"),
+                        (cd, 100*(Qd - Qo)/Qo), fontsize=6, xytext=(3, -8), textcoords="offset points")
+    ax.plot([], [], "^", color="C2", label="tutorial default vs its old settings")
+    lines.append("")
+
 ax.axhspan(-1, 1, color="0.9", zorder=0, label="within 1 %")
 ax.axhline(0, color="k", lw=0.5)
 ax.set_xlabel("solver CPU [s] (shared 2-core machine)")
