@@ -27,7 +27,9 @@
     wordList parameterKeys;
     {
         const fileName parFile(runTime.system()/"siloParameters");
-        if (isFile(runTime.path()/parFile))
+        // globalPath: in a parallel run path() is processorN/, which has no
+        // system/ (the IOdictionary reads the case's own)
+        if (isFile(runTime.globalPath()/parFile))
         {
             IOdictionary siloParameters
             (
