@@ -108,17 +108,20 @@ if tuts:
             lines.append(f"| {label} | {o['cells']} | {o['steps']}, {co:.1f}, {1000*Qo:.2f} | "
                          f"{f(d, 'stopTime') if d.get('stopTime') else f(d, 'endTime'):.4g}, {d['steps']}, "
                          f"{cd:.1f}, {1000*Qd:.2f} | {co/cd:.2f} | {100*(Qd - Qo)/Qo:+.2f} % |")
+            ax.semilogx([co, cd], [0, 100*(Qd - Qo)/Qo], "-", color="C2", lw=0.6, alpha=0.5)
+            ax.semilogx(co, 0, "^", mfc="none", color="C2")
             ax.semilogx(cd, 100*(Qd - Qo)/Qo, "^", color="C2")
             ax.annotate(label.replace("cylinder", "cyl").replace("Bottom", "B").replace("Lateral", "L"),
                         (cd, 100*(Qd - Qo)/Qo), fontsize=6, xytext=(3, -8), textcoords="offset points")
-    ax.plot([], [], "^", color="C2", label="tutorial default vs its old settings")
+    ax.plot([], [], "^", mfc="none", color="C2", label="tutorial, old settings (its own ref)")
+    ax.plot([], [], "^", color="C2", label="tutorial, default settings")
     lines.append("")
 
 ax.axhspan(-1, 1, color="0.9", zorder=0, label="within 1 %")
 ax.axhline(0, color="k", lw=0.5)
 ax.set_xlabel("solver CPU [s] (shared 2-core machine)")
 ax.set_ylabel("Q - Q_ref [%]")
-ax.set_title("Time to answer: row 1 (cylinderBottomDisk), Q against CPU", fontsize=9)
+ax.set_title("Time to answer: row 1 (cylinderBottomDisk) settings and every tutorial, Q against CPU", fontsize=9)
 ax.grid(alpha=0.3, which="both")
 ax.legend(fontsize=8)
 fig.tight_layout()

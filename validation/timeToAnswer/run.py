@@ -10,6 +10,11 @@ tutorials (the tutorials themselves are not changed).
     validation/timeToAnswer/run.py -tutorials [old|default|dilOld|...]
                                     # every tutorial, default against old
 
+The named RUNS (first study) edit the templates as they were before commit
+6d00d81 and call run_tutorial as it was on branch issue12: rerun them
+from a checkout of 534b65c.
+-tutorials makes each case with siloCase and edits today's templates.
+
 Runs go to run/timeToAnswer/<name> (git-ignored); rows are merged into
 validation/timeToAnswer/results.csv; post.py draws the chart.
 """
