@@ -87,13 +87,21 @@ if par:
     lines.append("")
 
 fig, ax = plt.subplots(figsize=(6, 4.5))
-for s, (c, y) in series.items():
-    ax.loglog(c, y, "o-", label=f"{s} (exponent {fit(c, y):.2f})")
+for i, (s, (c, y)) in enumerate(series.items()):
+    e = fit(c, y)
+    ok = np.isfinite(y)
+    a = np.polyfit(np.log(np.asarray(c)[ok]), np.log(np.asarray(y)[ok]), 1)
+    cc = np.array([min(c), max(c)])
+    ax.loglog(c, y, "o", color=f"C{i}", label=f"{s} (exponent {e:.2f})",
+              ms=7 if s in ("old", "UrelPf") else 4)
+    ax.loglog(cc, np.exp(np.polyval(a, np.log(cc))), "-", color=f"C{i}",
+              lw=1.5 if s in ("old", "UrelPf") else 0.6)
 c0 = np.array([3e3, 7e4])
 ax.loglog(c0, 0.035*(c0/3562)**1.1, "k:", lw=0.8, label="cells^1.1")
 ax.set_xlabel("cells")
 ax.set_ylabel("solver CPU per step [s]")
-ax.set_title("Row 1 3D: cost per step against cells", fontsize=9)
+ax.set_title("Row 1 3D: CPU per step against cells (old = before, UrelPf = adopted;\n"
+             "template = old's first run; two passes at load 6 and 3)", fontsize=8)
 ax.grid(alpha=0.3, which="both")
 ax.legend(fontsize=7)
 fig.tight_layout()
