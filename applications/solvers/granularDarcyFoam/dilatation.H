@@ -10,7 +10,7 @@
 // leaves the physics, and any steady state, unchanged.
 if (dilatant)
 {
-    const volScalarField gammaDot(std::sqrt(2.0)*mag(symm(fvc::grad(U))));
+    const volScalarField gammaDot(granularViscosityModel::shearRate(U));
     const volScalarField In(rheology->I(gammaDot, p));
     const tmp<volScalarField> tS
     (

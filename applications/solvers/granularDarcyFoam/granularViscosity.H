@@ -2,7 +2,7 @@
 // evaluated with the strain rate sqrt(2 D:D) and the mechanical pressure p
 // (the law clips it at zero), and the gas viscosity where alpha = 0
 {
-    const volScalarField gammaDot(std::sqrt(2.0)*mag(symm(fvc::grad(U))));
+    const volScalarField gammaDot(granularViscosityModel::shearRate(U));
     const tmp<volScalarField> tetaG(rheology->eta(gammaDot, p));
 
     eta = alpha1*tetaG() + alpha2*etaAir;

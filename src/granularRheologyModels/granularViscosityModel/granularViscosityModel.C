@@ -19,6 +19,7 @@ License
 
 #include "granularViscosityModel.H"
 #include "checkedEntries.H"
+#include "fvcGrad.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -279,6 +280,15 @@ Foam::granularViscosityModel::wellPosedWindow() const
         okPrev = ok;
     }
     return w;
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::granularViscosityModel::shearRate
+(
+    const volVectorField& U
+)
+{
+    return std::sqrt(2.0)*mag(symm(fvc::grad(U)));
 }
 
 

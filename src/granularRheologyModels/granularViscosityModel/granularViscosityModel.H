@@ -233,6 +233,11 @@ public:
 
         // Fields
 
+            //- Strain-rate magnitude of Eq. (9),
+            //  |gammaDot| = sqrt(gammaDot_ij gammaDot_ij/2) with
+            //  gammaDot_ij = grad U + grad U^T, i.e. sqrt(2) |symm(grad U)|
+            static tmp<volScalarField> shearRate(const volVectorField& U);
+
             //- Inertial number field
             tmp<volScalarField> I
             (

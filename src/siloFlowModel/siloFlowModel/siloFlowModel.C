@@ -381,6 +381,52 @@ Foam::scalar Foam::siloFlowModel::Ni() const
 }
 
 
+Foam::scalar Foam::siloFlowModel::Qtilde(const scalar Qair) const
+{
+    return phiO()*rhoP_*Qair/Q0();
+}
+
+
+Foam::scalar Foam::siloFlowModel::vRel
+(
+    const scalar Q,
+    const scalar Qair
+) const
+{
+    return (Qair - Q/(phiO()*rhoP_))/S0();
+}
+
+
+Foam::scalar Foam::siloFlowModel::orificeViscousCoeff() const
+{
+    return A_*etaF_/ergun_->kappaV(phiO(), d_);
+}
+
+
+Foam::scalar Foam::siloFlowModel::orificeInertialCoeff() const
+{
+    return darcy_ ? 0 : rhoF_*d_*ergun_->invKappaI(phiO(), d_);
+}
+
+
+Foam::scalar Foam::siloFlowModel::orificePressureGradient
+(
+    const scalar vRel
+) const
+{
+    return -(orificeViscousCoeff() + orificeInertialCoeff()*mag(vRel))*vRel;
+}
+
+
+Foam::scalar Foam::siloFlowModel::QfromOrificeGradient
+(
+    const scalar dpdn
+) const
+{
+    return Q0()*sqrt(1 - dpdn/(phiO()*rhoP_*lambda_*g_));
+}
+
+
 Foam::scalar Foam::siloFlowModel::Qbar
 (
     const scalar Qtilde,
@@ -392,7 +438,7 @@ Foam::scalar Foam::siloFlowModel::Qbar
     {
         return 1;
     }
-    const scalar s = (Qtilde > 1) ? 1 : -1;
+    const scalar s = flowSign(Qtilde);
     const scalar a = 1 - s*Ni;
     const scalar b = ANv + 2*s*Ni*Qtilde;
     const scalar c = 1 + ANv*Qtilde + s*Ni*sqr(Qtilde);
@@ -424,19 +470,16 @@ Foam::siloFlowModel::result Foam::siloFlowModel::solve(const scalar Qair) const
     r.Q0 = Q0();
     r.Nv = Nv();
     r.Ni = Ni();
-    const scalar phiO = this->phiO();
-    r.Qtilde = phiO*rhoP_*Qair/r.Q0;
+    r.Qtilde = Qtilde(Qair);
     r.Qbar = Qbar(r.Qtilde, A_*r.Nv, r.Ni);
     r.Q = r.Qbar*r.Q0;
     r.QDarcy = Qbar(r.Qtilde, A_*r.Nv, 0)*r.Q0;
     r.coCurrent = r.Qtilde > 1;
 
     // Eq. (18) and Eq. (20) at the orifice (with A on the viscous term)
-    r.vRel = (Qair - r.Q/(phiO*rhoP_))/S0();
-    const scalar aV = A_*etaF_/ergun_->kappaV(phiO, d_);
-    const scalar bI = darcy_ ? 0 : rhoF_*d_*ergun_->invKappaI(phiO, d_);
-    r.gradP = -(aV + bI*mag(r.vRel))*r.vRel;
-    r.inertialShare = bI*mag(r.vRel)/aV;
+    r.vRel = vRel(r.Q, Qair);
+    r.gradP = orificePressureGradient(r.vRel);
+    r.inertialShare = orificeInertialCoeff()*mag(r.vRel)/orificeViscousCoeff();
     r.Rep = rhoF_*mag(r.vRel)*d_/etaF_;
 
     return r;

@@ -219,7 +219,42 @@ public:
             //- N_i of Eq. (22) (lambda g), 0 with darcy
             scalar Ni() const;
 
+            //- Qtilde = phi_o rho_p Q_air/Q0 (defined before Eq. 19)
+            scalar Qtilde(const scalar Qair) const;
+
+            //- Sign of Eq. (19): +1 co-current (Qtilde > 1), -1 otherwise
+            static scalar flowSign(const scalar Qtilde)
+            {
+                return (Qtilde > 1) ? 1 : -1;
+            }
+
+            //- Relative gas velocity at the orifice [m/s], Eq. (18):
+            //  (Q_air - Q/(phi_o rho_p))/S0, > 0 when the gas leaves
+            scalar vRel(const scalar Q, const scalar Qair) const;
+
+            //- Viscous coefficient A eta_f/kappa_v(phi_o, d) of Eq. (20)
+            scalar orificeViscousCoeff() const;
+
+            //- Inertial coefficient rho_f d/kappa_i(phi_o, d) of Eq. (20),
+            //  0 with darcy
+            scalar orificeInertialCoeff() const;
+
+            //- Pore-pressure gradient at the orifice [Pa/m], Eq. (20), along
+            //  the orifice's outward normal (the paper's n points into the
+            //  silo, hence the opposite sign):
+            //  -(A eta_f/kappa_v + rho_f d/kappa_i |vRel|) vRel
+            scalar orificePressureGradient(const scalar vRel) const;
+
+            //- Mass flow rate [kg/s] driven by gravity lambda g and the
+            //  orifice pore-pressure gradient dpdn (outward normal, as
+            //  orificePressureGradient), Eq. (17):
+            //  Q0 (1 - dpdn/(phi_o rho_p lambda g))^(1/2).  With dpdn of
+            //  Eqs. (18) and (20) at Q it gives Q back: Eq. (21) is these
+            //  three combined
+            scalar QfromOrificeGradient(const scalar dpdn) const;
+
             //- Positive root Qbar of Eq. (21) for given Qtilde, A N_v, N_i
+            //  (Eq. 23)
             static scalar Qbar(scalar Qtilde, scalar ANv, scalar Ni);
 
             //- The model at one air flow rate [m3/s]

@@ -129,6 +129,28 @@ int main()
             lowK.Q(5e-4)/(2500*lowK.phiO())/5e-4, 1, 0.05);
     }
 
+    // Eq. (21) is Eqs. (17), (18) and (20) combined: the root Q of
+    // Eq. (23) put through them gives Q back (each preset, co- and
+    // counter-current, with A and lambda)
+    for (const word& name : siloFlowModel::presets)
+    {
+        const std::string s(name);
+        const siloFlowModel m(makeModel("silo " + s + "; A 0.68;"));
+        for (const scalar Qair : {0.0, 2e-4})
+        {
+            const siloFlowModel::result r = m.solve(Qair);
+            close(s + ": Eq. 17 with Eqs. 18, 20 at Q (Qair "
+                + std::to_string(Qair) + ")",
+                m.QfromOrificeGradient
+                (
+                    m.orificePressureGradient(m.vRel(r.Q, Qair))
+                ),
+                r.Q, 1e-9);
+            check(s + ": Eq. 19 sign is that of vRel",
+                siloFlowModel::flowSign(r.Qtilde)*r.vRel > 0, "opposite");
+        }
+    }
+
     // Bad input
     expectFatal("unknown preset lists the valid ones",
         [](){ makeModel("silo cylinderTop;"); },
