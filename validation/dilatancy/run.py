@@ -19,6 +19,9 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   pred   : every point again with the calibrated b (B_CAL)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
   meshnone : the same three axi meshes without dilatancy, today's numerics
+  open   : rows 2-5 and row 1 in 3D with the top open and no air, b 0.7
+           and none: against Eq. (1)/(24) alone, which Table I fits without
+           air (no xi_phi, no gas model)
   mesh3D : row 1 in 3D at 12 L/min, b 0.7: dx/refine 6/3 and 3/1.5 mm
            (default 4/2)
   tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
@@ -142,6 +145,11 @@ if "meshnone" in want:
     for dx in (2, 1, 0.5):
         jobs.append(dict(name=f"meshnone-row1-q12-dx{dx}", row="row1", qlpm=12,
                          dil=False, args=("-dx", str(dx))))
+if "open" in want:
+    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
+        for dil in (True, False):
+            jobs.append(dict(name=f"open-{r}-{'b0.7' if dil else 'none'}", row=r, qlpm=0,
+                             top_bc="open", dil=dil, coeffs=dict(b=0.7), endTime=0.4))
 if "mesh3D" in want:
     for dx in (6, 3):
         jobs.append(dict(name=f"mesh3D-row1-q12-dx{dx}", row="row1-3D", qlpm=12,
