@@ -52,8 +52,14 @@
 
     if (dilatant)
     {
-        rhoPhi = grainPhi0Ptr()*(rheology->rhoP() - rhoAir) + phi*rhoAir;
-        rho == grainFractionPtr()*(rheology->rhoP() - rhoAir) + rhoAir;
+        rhoPhi = mixtureDensity::massFlux
+        (
+            grainPhi0Ptr(), phi, rheology->rhoP(), rhoAir
+        );
+        rho == mixtureDensity::fromSolidFraction
+        (
+            grainFractionPtr(), rheology->rhoP(), rhoAir
+        );
 
         const volScalarField& packing = packingPtr();
         const scalar Vg = gSum(alpha1.primitiveField()*mesh.V().field());
@@ -67,8 +73,8 @@
     }
     else
     {
-        rhoPhi = alphaPhi0*(rhoG - rhoAir) + phi*rhoAir;
-        rho == alpha1*rhoG + alpha2*rhoAir;
+        rhoPhi = mixtureDensity::massFlux(alphaPhi0, phi, rhoG, rhoAir);
+        rho == mixtureDensity::twoRegion(alpha1, alpha2, rhoG, rhoAir);
     }
 
     Info<< "Granular volume fraction: mean "

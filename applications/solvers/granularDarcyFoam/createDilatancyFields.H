@@ -107,9 +107,15 @@ if (dilatant)
         )
     );
 
-    rho == grainFractionPtr()*(rheology->rhoP() - rhoAir) + rhoAir;
+    rho == mixtureDensity::fromSolidFraction
+    (
+        grainFractionPtr(), rheology->rhoP(), rhoAir
+    );
     rho.oldTime() == rho;
-    rhoPhi = grainPhi0Ptr()*(rheology->rhoP() - rhoAir) + phi*rhoAir;
+    rhoPhi = mixtureDensity::massFlux
+    (
+        grainPhi0Ptr(), phi, rheology->rhoP(), rhoAir
+    );
 
     Info<< "    solid mass " << gSum(grainFractionPtr().primitiveField()
         *mesh.V().field())*rheology->rhoP().value() << " kg (mesh), mean"

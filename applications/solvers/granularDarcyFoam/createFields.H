@@ -139,7 +139,7 @@ volScalarField rho
 (
     IOobject("rho", runTime.timeName(), mesh,
         IOobject::NO_READ, IOobject::NO_WRITE),
-    alpha1*rhoG + alpha2*rhoAir
+    mixtureDensity::twoRegion(alpha1, alpha2, rhoG, rhoAir)
 );
 rho.oldTime();
 

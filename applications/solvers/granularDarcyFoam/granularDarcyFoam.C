@@ -95,6 +95,7 @@ Description
 #include "checkedEntries.H"
 #include "quasi2DWallFriction.H"
 #include "granularHydrostatics.H"
+#include "mixtureDensity.H"
 #include "solverOptions.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"

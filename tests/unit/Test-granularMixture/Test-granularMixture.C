@@ -39,6 +39,7 @@ Description
 #include "testMesh.H"
 #include "quasi2DWallFriction.H"
 #include "granularHydrostatics.H"
+#include "mixtureDensity.H"
 #include "IStringStream.H"
 #include "zeroGradientFvPatchFields.H"
 
@@ -313,6 +314,46 @@ int main()
             1e-14);
         close("hydrostatic: g along -x, p at x = 0.005 m",
             p[0], 1550*9.81*0.04, 1e-12);
+    }
+
+    {
+        // Mixture density and mass flux (mixtureDensity.H) by hand
+        autoPtr<fvMesh> meshPtr
+        (
+            boxMesh(runTime, 4, 1, 1, vector(0.04, 0.01, 0.01))
+        );
+        const fvMesh& mesh = meshPtr();
+        volScalarField alpha(field<scalar>(mesh, "alpha", dimless));
+        volScalarField c(field<scalar>(mesh, "c", dimless));
+        const scalar a[4] = {1, 0, 0.25, 0.5};
+        forAll(alpha, i) { alpha[i] = a[i]; c[i] = 0.45*a[i]; }
+        const volScalarField alpha2(1 - alpha);
+        const dimensionedScalar rhoP("rhoP", dimDensity, 2500);
+        const dimensionedScalar rhoG("rhoG", dimDensity, 0.6*2500);
+        const dimensionedScalar rhoF("rhoF", dimDensity, 1.2);
+        const volScalarField r2(mixtureDensity::twoRegion(alpha, alpha2, rhoG, rhoF));
+        const volScalarField rc(mixtureDensity::fromSolidFraction(c, rhoP, rhoF));
+        close("mixture: grains only, rho = phib rho_p", r2[0], 1500, 1e-14);
+        close("mixture: air only, rho = rho_f", r2[1], 1.2, 1e-14);
+        close("mixture: alpha 0.25, rho = 0.25 rho_g + 0.75 rho_f",
+            r2[2], 0.25*1500 + 0.75*1.2, 1e-14);
+        close("mixture: solid fraction 0.225, rho = 0.225 rho_p + 0.775 rho_f",
+            rc[3], 0.225*2500 + 0.775*1.2, 1e-14);
+        close("mixture: packing 0.45 in a full cell, rho = 0.45 rho_p + 0.55 rho_f",
+            rc[0], 0.45*2500 + 0.55*1.2, 1e-14);
+        check("mixture: density dimensions", r2.dimensions() == dimDensity
+            && rc.dimensions() == dimDensity, "wrong dimensions");
+        const surfaceScalarField phi
+        (
+            IOobject("phi", runTime.timeName(), mesh),
+            mesh, dimensionedScalar("phi", dimVolume/dimTime, 2e-6)
+        );
+        const surfaceScalarField solid(0.3*phi);
+        const surfaceScalarField mf(mixtureDensity::massFlux(solid, phi, rhoP, rhoF));
+        close("mixture: mass flux = solid (rho_p - rho_f) + phi rho_f",
+            mf[0], 0.3*2e-6*(2500 - 1.2) + 2e-6*1.2, 1e-14);
+        check("mixture: mass flux dimensions", mf.dimensions() == dimMass/dimTime,
+            "wrong dimensions");
     }
 
     return summary();
