@@ -100,7 +100,10 @@ for k in range(1, N + 1):
             f = rng.choice(fields)
             path = os.path.join(d, f)
             size = os.path.getsize(path)
-            cut = rng.randrange(0, size - 100)
+            # before the closing line; a file the kill already left shorter
+            # than that (the solver now writes fast enough to be caught
+            # mid-file) is cut anywhere
+            cut = rng.randrange(0, size - 100) if size > 100 else rng.randrange(0, max(size, 1))
             with open(path, "r+b") as fh:
                 fh.truncate(cut)
             mode = f"{f} cut at byte {cut} of {size}"

@@ -182,11 +182,7 @@
         {
             if (!(times[ti].value() > useTime)) { break; }
             const fileName dir(casePath/times[ti].name());
-            fileName kept(dir + ".incomplete");
-            for (label n = 1; exists(kept, false); ++n)
-            {
-                kept = dir + ".incomplete." + Foam::name(n);
-            }
+            const fileName kept(keepApart(dir, "incomplete"));
             Pout<< "--> Restart: time directory " << dir.name()
                 << " is incomplete";
             if (why[ti].size()) { Pout<< " (" << why[ti].c_str() << ")"; }
@@ -195,12 +191,6 @@
                 << " as " << kept.name() << " and the run restarts from "
                 << Time::timeName(useTime) << ", the last complete time"
                 << " directory" << endl;
-            if (!mv(dir, kept))
-            {
-                FatalErrorInFunction
-                    << "Cannot rename the incomplete time directory " << dir
-                    << " to " << kept << exit(FatalError);
-            }
         }
     }
 }

@@ -83,6 +83,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "keepApart.H"
 #include "subCycle.H"
 #include "MULES.H"
 #include "pimpleControl.H"
@@ -173,13 +174,7 @@ int main(int argc, char *argv[])
     if (!stabilityGuardReason.empty())
     {
         // the state reached, function-object fields included, set apart
-        const fileName dir(runTime.timePath());
-        stabilityGuardDir = dir + ".unstable";
-        for (label n = 1; exists(stabilityGuardDir); ++n)
-        {
-            stabilityGuardDir = dir + ".unstable." + Foam::name(n);
-        }
-        mv(dir, stabilityGuardDir);
+        const fileName kept(keepApart(runTime.timePath(), "unstable"));
 
         // the latest regular write, from which a restart starts
         instantList times(runTime.times());
@@ -197,7 +192,7 @@ int main(int argc, char *argv[])
             << " minDeltaT and maxCoRatio are in "
             << runTime.controlDict().name() << ")." << nl
             << "    The state it reached is kept as "
-            << stabilityGuardDir.name() << "; the latest regular write, "
+            << kept.name() << "; the latest regular write, "
             << lastGood << ", is where a restart starts from, once the"
             << " cause is changed (time step, mesh or model coefficients;"
             << " validation/stabilityMap and validation/dilatancy list what"

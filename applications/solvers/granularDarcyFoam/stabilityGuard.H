@@ -30,4 +30,3 @@ const scalar maxCoRatio
     ).value()
 );
 word stabilityGuardReason;
-fileName stabilityGuardDir;
