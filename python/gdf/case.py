@@ -53,6 +53,9 @@ def describe(par):
         par["gasModel"], par["variant"])
     if par.get("dilatancyModel", "none") != "none":
         s += ", dilatancy %s" % par["dilatancyModel"]
+    if isinstance(par.get("permeabilityCoeffs"), dict):
+        s += ", %s %s" % (par.get("permeabilityModel", "Ergun"), " ".join(
+            "%s %g" % kv for kv in par["permeabilityCoeffs"].items()))
     if par.get("top") == "open":
         s += ", open top"
     return s

@@ -45,6 +45,10 @@ Material and gas, SI units
   -phib <->             bulk volume fraction                 [0.6]
   -Qair <m3/s>          air injected at the top, whole silo  [0]
   -gasModel none|Darcy|Forchheimer                           [Forchheimer]
+  -permeability <name>  permeabilityModel in gasProperties    [Ergun]
+  -permeabilityCoeffs <k=v,...>  entries of its <name>Coeffs [the model's
+                        defaults: Ergun A 150, B 1.75], e.g. A=180,B=1.8
+                        (Macdonald et al. 1979, smooth spheres)
   -etaMax <Pa s>        viscosity cap [100 rho_b sqrt(g L^3), rounded]
   -muW <->              wall friction (quasi2D, -frontAndBack walls) [0.1]
   -dilatancy <name>     dilatancyModel in granularProperties [none]
@@ -81,6 +85,7 @@ CASE_OPTS = {  # name: (type, default)
     "Qair": (float, 0.0), "gasModel": (str, "Forchheimer"),
     "muW": (float, 0.1), "dilatancy": (str, "none"), "silo": (str, None),
     "dilatancyCoeffs": (str, ""), "top": (str, "inject"),
+    "permeability": (str, "Ergun"), "permeabilityCoeffs": (str, ""),
     "maxCo": (float, 0.2),
     "fill": (float, None), "endTime": (float, 0.2),
     "writeInterval": (float, None), "case": (str, "."),
@@ -89,6 +94,7 @@ CASE_OPTS = {  # name: (type, default)
 }
 VARIANTS = {"3D": "3", "axi": "axi", "2D": "2", "quasi2D": "2"}
 GAS_MODELS = ("none", "Darcy", "Forchheimer")
+PERMEABILITY_MODELS = ("Ergun", "constant")
 PRESETS = ("cylinderBottomDisk", "cylinderLateralDisk", "cylinderLateralSlot",
            "boxBottomSlot", "boxLateralSlot")
 
@@ -174,9 +180,15 @@ def derive(c, meshargs):
     if c["top"] == "open" and c["Qair"] != 0:
         raise CaseError("-top open with -Qair %g: an open top injects no air"
                         % c["Qair"])
+    for opt in ("dilatancyCoeffs", "permeabilityCoeffs"):
+        if c[opt]:
+            coeffs_text(c[opt], "-" + opt)       # refused before writing
     if c["dilatancyCoeffs"] and c["dilatancy"] == "none":
         raise CaseError("-dilatancyCoeffs without -dilatancy: dilatancyModel "
                         "none has no coefficients")
+    if c["permeability"] not in PERMEABILITY_MODELS:
+        raise CaseError("-permeability '%s' unknown; valid: %s"
+                        % (c["permeability"], " | ".join(PERMEABILITY_MODELS)))
     if not 0 < c["maxCo"] <= 2:
         raise CaseError("-maxCo %g: valid range (0, 2]" % c["maxCo"])
     if c["Qair"] < 0:
@@ -250,6 +262,8 @@ def derive(c, meshargs):
         "gasModel": c["gasModel"], "muW": c["muW"],
         "dilatancyModel": c["dilatancy"], "top": c["top"],
         "dilatancyCoeffs": c["dilatancyCoeffs"],
+        "permeabilityModel": c["permeability"],
+        "permeabilityCoeffs": c["permeabilityCoeffs"],
         "etaMax": c["etaMax"] if c["etaMax"] is not None
         else float(round(100 * rhob * math.sqrt(G * L ** 3))),
         "etaMin": float("%.1g" % (rhob * d * math.sqrt(G * d))),
@@ -298,6 +312,7 @@ COMMENTS = {
     "probeStart": "axis probe line (axi: just off the axis) [m]",
     "wallFrictionGap": "quasi2D: gap of the Eq. 14 wall friction = T [m]",
     "dilatancyModel": "none | PailhaPouliquen",
+    "permeabilityModel": "Ergun | constant",
     "top": "gas at the top: inject (Qair, 0 = closed) | open (p_f = 0)",
 }
 
@@ -312,11 +327,15 @@ def parameters_text(par, cmdline):
            "// others: change a silo by running siloCase again, e.g.",
            "//   siloCase " + cmdline, ""]
     for k, v in par.items():
-        if k in ("analytical", "dilatancyCoeffs"):
+        if k in ("analytical", "dilatancyCoeffs", "permeabilityCoeffs"):
             continue
         c = COMMENTS.get(k)
         line = "%-16s %s;" % (k, fmt(v))
         out.append(line + ("  // " + c if c else ""))
+    if par["permeabilityCoeffs"]:
+        out += ["permeabilityCoeffs { %s }  // constant/gasProperties: "
+                "%sCoeffs" % (coeffs_text(par["permeabilityCoeffs"],
+                              "-permeabilityCoeffs"), par["permeabilityModel"])]
     out += ["", "// Eq. 23 for this silo: the geometry above with the fitted "
             "parameters of", "// the nearest Table I preset (siloFlowModel); "
             "read by the solver (gasProperties)", "// and by orificeMassFlow "
@@ -334,16 +353,19 @@ def run(cmd, log, case):
         raise CaseError("%s failed, see %s/%s" % (cmd[0], case, log))
 
 
-def coeffs_text(spec):
+def coeffs_text(spec, option="-dilatancyCoeffs"):
     """'K=4,b=0.31' (no spaces: safe through the tutorials' Allrun) or
     'K 4; b 0.31;' -> 'K 4; b 0.31;'"""
     if "=" not in spec:
+        if not re.fullmatch(r"\s*(\w+\s+[^;\s]+\s*;\s*)+", spec):
+            raise CaseError("%s '%s': expected key=value,... or 'key value; ...'"
+                            % (option, spec))
         return spec
     out = []
     for kv in spec.split(","):
         k, _, v = kv.partition("=")
         if not k or not v:
-            raise CaseError("-dilatancyCoeffs %s: expected key=value,..." % spec)
+            raise CaseError("%s %s: expected key=value,..." % (option, spec))
         out.append("%s %s;" % (k.strip(), v.strip()))
     return " ".join(out)
 
@@ -374,6 +396,10 @@ def write_case(case, par, cmdline):
                   "a") as f:
             f.write("%sCoeffs { %s }\n" % (par["dilatancyModel"],
                                             coeffs_text(par["dilatancyCoeffs"])))
+    if par["permeabilityCoeffs"]:
+        with open(os.path.join(case, "constant", "gasProperties"), "a") as f:
+            f.write("%sCoeffs { $permeabilityCoeffs; }  // system/siloParameters\n"
+                    % par["permeabilityModel"])
     if par["top"] == "open":
         pf = os.path.join(case, "0.orig", "pf")
         txt = open(pf).read()

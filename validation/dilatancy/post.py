@@ -19,6 +19,7 @@ none_rows = {r["name"]: r for r in csv.DictReader(open(none_csv))} if os.path.ex
 
 RHO_P = 2500.0
 FAR_REF, NEAR_REF = 3856.0, 58010.0      # Fig. 3(b) of Zhou et al. (2019)
+INTERCEPT_REF, D_ROW1 = 541.6, 0.01      # its far line's pf at z = 0; D [m]
 
 
 def steady(case, fo):
@@ -55,10 +56,11 @@ def axis_slopes(case, surface_margin=0.01):
     z, alpha, pf = a[:, 0], a[:, 1], a[:, 3]
     zs = z[alpha > 0.5].max()
     far = (z > 0.03) & (z < zs - surface_margin)
-    kf = np.polyfit(z[far], pf[far], 1)[0]
+    kf, b = np.polyfit(z[far], pf[far], 1)
     near = z < 0.0025
     kn = np.sum(z[near]*pf[near])/np.sum(z[near]**2)
-    return dict(far=kf, near=kn, z=z, pf=pf, t=float(ts[-1].split(os.sep)[-2]), zs=zs)
+    return dict(far=kf, intercept=b, near=kn, z=z, pf=pf,
+                t=float(ts[-1].split(os.sep)[-2]), zs=zs)
 
 
 def pct(a, b):
@@ -91,17 +93,27 @@ for r in rows:
 
 # Fig. 3(b)
 out.append("\n## Pore pressure on the axis (Fig. 3b: 3856 Pa/m far, about 58010 Pa/m near)\n")
-out.append("Far: least-squares slope of pf(z) over 30 mm < z < free surface - 10 mm. "
-           "Near: slope through pf(0) = 0 over z < D/4.\n")
-out.append("| run | t [s] | far [Pa/m] | vs 3856 | near [Pa/m] | vs 58010 | near/far |")
-out.append("|---|---|---|---|---|---|---|")
+out.append("Far: least-squares slope of pf(z) over 30 mm < z < free surface - 10 mm, "
+           "and its line's pf at z = 0 (the paper's: 541.6 Pa), the pressure drop of the "
+           "orifice region beyond the bulk's. The paper's two lines, 3856 z + 541.6 and "
+           "58010 z, meet at z = 10.0 mm = D: its near gradient is the far line's "
+           "pressure at z = D over D, i.e. far + intercept/D, which needs no tap "
+           "position (\"near, two lines\"). Near, z < D/4: the slope through pf(0) = 0 "
+           "over z < 2.5 mm on the axis, the steepest part.\n")
+out.append("| run | permeability | t [s] | far [Pa/m] | vs 3856 | intercept [Pa] | vs 541.6 "
+           "| near, two lines [Pa/m] | vs 58010 | near, z < D/4 [Pa/m] | vs 58010 |")
+out.append("|---|---|---|---|---|---|---|---|---|---|---|")
 plt.figure(figsize=(6.4, 4.4))
-for name in ("tau3-row1-q12", "pred-row1-q12"):
+for name, perm in (("pred-row1-q12", "Ergun 150/1.75"), ("mac-row1-q12", "Macdonald 180/1.8"),
+                   ("mac3D-row1-q12", "Macdonald, 3D")):
     s = axis_slopes(os.path.join(runs, name))
     if not s:
         continue
-    out.append(f"| {name} | {s['t']:g} | {s['far']:.0f} | {pct(s['far'], FAR_REF):+.1f} % | "
-               f"{s['near']:.0f} | {pct(s['near'], NEAR_REF):+.1f} % | {s['near']/s['far']:.1f} |")
+    two = s["far"] + s["intercept"]/D_ROW1
+    out.append(f"| {name} | {perm} | {s['t']:g} | {s['far']:.0f} | {pct(s['far'], FAR_REF):+.1f} % | "
+               f"{s['intercept']:.0f} | {pct(s['intercept'], INTERCEPT_REF):+.1f} % | "
+               f"{two:.0f} | {pct(two, NEAR_REF):+.1f} % | "
+               f"{s['near']:.0f} | {pct(s['near'], NEAR_REF):+.1f} % |")
     m = s["z"] < s["zs"]
     plt.plot(1e3*s["z"][m], s["pf"][m], label=f"{name} (t {s['t']:g} s)")
 zz = np.linspace(0.0, 0.1, 50)

@@ -17,6 +17,9 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   calibb : row 1, d 538 um, open top: b = 0.6, 1, 1.5 (lag 3 ms): the
            calibration of b, the coefficient Q depends on
   pred   : every point again with the calibrated b (B_CAL)
+  mac3D  : the row 1 points (d 538 um) in 3D, Macdonald's constants
+  mac    : the pred points with Macdonald et al.'s (1979) permeability
+           constants for smooth spheres (ErgunCoeffs A 180, B 1.8)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
   meshnone : the same three axi meshes without dilatancy, today's numerics
   open   : rows 2-5 and row 1 in 3D with the top open and no air, b 0.7
@@ -42,6 +45,7 @@ top = os.path.abspath(os.path.join(here, "..", ".."))
 tuts = os.path.join(top, "tutorials")
 runs = os.path.join(here, "runs")
 
+MACDONALD = "A=180,B=1.8"   # Macdonald et al. 1979, smooth spheres
 K_CAL = float(os.environ.get("K_CAL", "4"))   # K of the runs (Pailha and Pouliquen 2009)
 
 TUT = {
@@ -55,12 +59,12 @@ TUT = {
 
 
 def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
-        endTime=0.08, args=(), maxCo=None):
+        endTime=0.08, args=(), maxCo=None, perm=None):
     """One run: the tutorial of row through siloCase's options (the
     tutorial's whole case comes from siloCase): Q_air [L/min], grain size
     d, top 'inject' (airInjectionPressure at Q_air, 0 = closed) or 'open'
     (p_f = 0), dilatancy on/off with PailhaPouliquenCoeffs entries coeffs,
-    Courant limit maxCo."""
+    Courant limit maxCo, ErgunCoeffs entries perm (e.g. 'A=180,B=1.8')."""
     src, d0, q0, extra = TUT[row]
     d = d or d0
     q = qlpm/6e4
@@ -72,9 +76,12 @@ def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
         silo += ["-dilatancyCoeffs", ",".join(f"{k}={v}" for k, v in c.items())]
     if maxCo:
         silo += ["-maxCo", maxCo]
+    if perm:
+        silo += ["-permeabilityCoeffs", perm]
     info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc, maxCo=maxCo or "",
                 dilatancy="PailhaPouliquen" if dil else "none",
-                coeffs=" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
+                coeffs=(" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
+                + (f" Ergun {perm}" if perm else ""))
     return run_tutorial(os.path.join(tuts, src), os.path.join(runs, name),
                         silo, ["-endTime", str(endTime)] + list(args), info)
 
@@ -102,17 +109,18 @@ ROWS = [(r, 12) for r in ("row2", "row3", "row4", "row5", "row1-3D")] \
     + [(r, 2) for r in ("row4", "row5")]
 
 
-def series(prefix, coeffs=None, row1=True, rows=True, skip=(), dil=True):
+def series(prefix, coeffs=None, row1=True, rows=True, skip=(), dil=True, perm=None):
     """Jobs for the row 1 points and/or the other rows, names prefix+..."""
     out = []
     if row1:
         for tag, q, d, tb in ROW1:
             if tag not in skip:
                 out.append(dict(name=f"{prefix}row1-{tag}", row="row1", qlpm=q, d=d,
-                                top_bc=tb, coeffs=coeffs, dil=dil,
+                                top_bc=tb, coeffs=coeffs, dil=dil, perm=perm,
                                 endTime=0.16 if tb == "open" else 0.12))
     if rows:
-        out += [dict(name=f"{prefix}{r}-q{q}", row=r, qlpm=q, coeffs=coeffs, dil=dil)
+        out += [dict(name=f"{prefix}{r}-q{q}", row=r, qlpm=q, coeffs=coeffs, dil=dil,
+                     perm=perm)
                 for r, q in ROWS]
     return out
 
@@ -136,6 +144,17 @@ if "calibb" in want:
 if "pred" in want:
     # every point with the calibrated b (B_CAL) and the default lag
     jobs += series("pred-", dict(b=float(os.environ.get("B_CAL", "0.31"))))
+if "mac" in want:
+    # every point with Macdonald et al.'s (1979) permeability constants for
+    # smooth spheres, A 180 and B 1.8, instead of Ergun's 150 and 1.75
+    jobs += series("mac-", dict(b=0.7), perm=MACDONALD)
+if "mac3D" in want:
+    # the row 1 points in 3D with Macdonald's constants
+    for tag, q, d, tb in ROW1:
+        if d is None:
+            jobs.append(dict(name=f"mac3D-row1-{tag}", row="row1-3D", qlpm=q,
+                             top_bc=tb, coeffs=dict(b=0.7), perm=MACDONALD,
+                             endTime=0.4 if q == 0 else 0.12))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):

@@ -96,6 +96,12 @@ public:
             return wordList({"A", "B"});
         }
 
+        //- Write " A <A> B <B>"
+        virtual void writeCoeffs(Ostream& os) const
+        {
+            os  << " A " << A_ << " B " << B_;
+        }
+
         virtual scalar kappaV(const scalar phi, const scalar d) const;
 
         virtual scalar invKappaI(const scalar phi, const scalar d) const;

@@ -124,8 +124,9 @@ void Foam::ForchheimerDrag::writeData(Ostream& os) const
 {
     os  << "    gas rhoF " << rhoF_.value() << " kg/m3, etaF "
         << etaF_.value() << " Pa s; grains d " << d_.value() << " m;"
-        << " permeability " << permeability_->type()
-        << (darcyOnly() ? " (Darcy only)" : " (Darcy-Forchheimer)") << nl;
+        << " permeability " << permeability_->type();
+    permeability_->writeCoeffs(os);
+    os  << (darcyOnly() ? " (Darcy only)" : " (Darcy-Forchheimer)") << nl;
 }
 
 

@@ -92,6 +92,13 @@ public:
             return wordList({"kappaV", "kappaI"});
         }
 
+        //- Write " kappaV <kappaV> kappaI <kappaI or inf>"
+        virtual void writeCoeffs(Ostream& os) const
+        {
+            os  << " kappaV " << kappaV_ << " kappaI ";
+            if (invKappaI_ > 0) { os << 1/invKappaI_; } else { os << "inf"; }
+        }
+
         virtual scalar kappaV(const scalar, const scalar) const
         {
             return kappaV_;

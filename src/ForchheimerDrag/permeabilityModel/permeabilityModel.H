@@ -139,6 +139,10 @@ public:
         //- Names of the coefficients in <model>Coeffs
         virtual wordList coeffNames() const { return wordList(); }
 
+        //- Write the coefficients in use (for the solver's start-up
+        //  statement), e.g. " A 150 B 1.75"
+        virtual void writeCoeffs(Ostream&) const {}
+
         //- Keywords of dict read by the selected model: permeabilityModel
         //  and <model>Coeffs (or its coefficients, given at the top level)
         static wordList keywords(const dictionary& dict);
