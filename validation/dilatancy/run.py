@@ -18,6 +18,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            calibration of b, the coefficient Q depends on
   pred   : every point again with the calibrated b (B_CAL)
   mac3D  : the row 1 points (d 538 um) in 3D, Macdonald's constants
+  macmesh: the mesh study (axi dx 2, 0.5 mm; 3D 6/3, 3/1.5 mm) with them
   mac    : the pred points with Macdonald et al.'s (1979) permeability
            constants for smooth spheres (ErgunCoeffs A 180, B 1.8)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
@@ -155,6 +156,17 @@ if "mac3D" in want:
             jobs.append(dict(name=f"mac3D-row1-{tag}", row="row1-3D", qlpm=q,
                              top_bc=tb, coeffs=dict(b=0.7), perm=MACDONALD,
                              endTime=0.4 if q == 0 else 0.12))
+if "macmesh" in want:
+    # the mesh study again with Macdonald's constants (axi dx 2 and 0.5 mm,
+    # 3D dx/refine 6/3 and 3/1.5 mm; the defaults are mac-row1-q12 and
+    # mac3D-row1-q12)
+    for dx in (2, 0.5):
+        jobs.append(dict(name=f"macmesh-row1-q12-dx{dx}", row="row1", qlpm=12,
+                         coeffs=dict(b=0.7), perm=MACDONALD, args=("-dx", str(dx))))
+    for dx in (6, 3):
+        jobs.append(dict(name=f"macmesh3D-row1-q12-dx{dx}", row="row1-3D", qlpm=12,
+                         coeffs=dict(b=0.7), perm=MACDONALD,
+                         args=("-dx", str(dx), "-refine", str(dx/2))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):
