@@ -145,7 +145,9 @@ if a is not None:
 # b 0.31 (tau3-*, gas-q24-tau3e-3), both with the default lag 3 ms
 def d538(r):
     return r.get("Q") and r["row"] == "row1" and abs(float(r["d"]) - 538e-6) < 1e-9
-for sel, col, lab in ((lambda n: n.startswith("pred-row1-"), "C0", "PailhaPouliquen b 0.7 (default)"),
+for sel, col, lab in ((lambda n: n.startswith("mac-row1-"), "C2",
+                       "PailhaPouliquen b 0.7, Macdonald 180/1.8 (main job)"),
+                      (lambda n: n.startswith("pred-row1-"), "C0", "PailhaPouliquen b 0.7, Ergun 150/1.75"),
                       (lambda n: n.startswith("tau3-row1-") or n == "gas-q24-tau3e-3", "C1",
                        "PailhaPouliquen b 0.31 (literature)")):
     dil = [r for r in rows if d538(r) and sel(r["name"])]
