@@ -60,12 +60,13 @@ TUT = {
 
 
 def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
-        endTime=0.08, args=(), maxCo=None, perm=None):
+        endTime=0.08, args=(), maxCo=None, perm=None, edits=()):
     """One run: the tutorial of row through siloCase's options (the
     tutorial's whole case comes from siloCase): Q_air [L/min], grain size
     d, top 'inject' (airInjectionPressure at Q_air, 0 = closed) or 'open'
     (p_f = 0), dilatancy on/off with PailhaPouliquenCoeffs entries coeffs,
-    Courant limit maxCo, ErgunCoeffs entries perm (e.g. 'A=180,B=1.8')."""
+    Courant limit maxCo, ErgunCoeffs entries perm (e.g. 'A=180,B=1.8'),
+    foamDictionary edits (file, entry, value) of the made case."""
     src, d0, q0, extra = TUT[row]
     d = d or d0
     q = qlpm/6e4
@@ -82,9 +83,10 @@ def run(name, row, qlpm=12, d=None, top_bc="inject", dil=True, coeffs=None,
     info = dict(name=name, row=row, d=d, Qair_lpm=qlpm, top=top_bc, maxCo=maxCo or "",
                 dilatancy="PailhaPouliquen" if dil else "none",
                 coeffs=(" ".join(f"{k}={v}" for k, v in c.items()) if dil else "")
-                + (f" Ergun {perm}" if perm else ""))
+                + (f" Ergun {perm}" if perm else "")
+                + "".join(f" {e}={v}" for _, e, v in edits))
     return run_tutorial(os.path.join(tuts, src), os.path.join(runs, name),
-                        silo, ["-endTime", str(endTime)] + list(args), info)
+                        silo, ["-endTime", str(endTime)] + list(args), info, edits)
 
 
 if not os.environ.get("WM_PROJECT_DIR"):
@@ -118,10 +120,11 @@ def series(prefix, coeffs=None, row1=True, rows=True, skip=(), dil=True, perm=No
             if tag not in skip:
                 out.append(dict(name=f"{prefix}row1-{tag}", row="row1", qlpm=q, d=d,
                                 top_bc=tb, coeffs=coeffs, dil=dil, perm=perm,
-                                endTime=0.16 if tb == "open" else 0.12))
+                                endTime=0.3 if perm else
+                                (0.16 if tb == "open" else 0.12)))
     if rows:
         out += [dict(name=f"{prefix}{r}-q{q}", row=r, qlpm=q, coeffs=coeffs, dil=dil,
-                     perm=perm)
+                     perm=perm, endTime=0.3 if perm else 0.08)
                 for r, q in ROWS]
     return out
 
@@ -147,7 +150,8 @@ if "pred" in want:
     jobs += series("pred-", dict(b=float(os.environ.get("B_CAL", "0.31"))))
 if "mac" in want:
     # every point with Macdonald et al.'s (1979) permeability constants for
-    # smooth spheres, A 180 and B 1.8, instead of Ergun's 150 and 1.75
+    # smooth spheres, A 180 and B 1.8, instead of Ergun's 150 and 1.75; end
+    # time 0.3 s (the steady stop ends most runs far sooner)
     jobs += series("mac-", dict(b=0.7), perm=MACDONALD)
 if "mac3D" in want:
     # the row 1 points in 3D with Macdonald's constants
@@ -167,6 +171,24 @@ if "macmesh" in want:
         jobs.append(dict(name=f"macmesh3D-row1-q12-dx{dx}", row="row1-3D", qlpm=12,
                          coeffs=dict(b=0.7), perm=MACDONALD,
                          args=("-dx", str(dx), "-refine", str(dx/2))))
+if "tvd" in want:
+    # the packing on the faces of the solid flux with a TVD scheme instead
+    # of upwind: row 1 at 12 L/min on the three axi meshes, open top
+    for sch in ("vanLeer",):
+        e = [("system/fvSchemes", "interpolationSchemes/interpolate(packing)", f"{sch} phi")]
+        jobs.append(dict(name=f"tvd{sch}-row1-open", row="row1", qlpm=0, top_bc="open",
+                         coeffs=dict(b=0.7), perm=MACDONALD, endTime=0.16, edits=e))
+        for dx in (2, 1, 0.5):
+            jobs.append(dict(name=f"tvd{sch}-row1-q12-dx{dx}", row="row1", qlpm=12,
+                             coeffs=dict(b=0.7), perm=MACDONALD, args=("-dx", str(dx)),
+                             edits=e))
+if "dt" in want:
+    # time-step dependence at a fixed mesh: row 1 at 12 L/min, maxCo 0.1
+    # (default 0.2) on axi dx 2 and 1 mm
+    for dx in (2, 1):
+        jobs.append(dict(name=f"dt-row1-q12-dx{dx}-maxCo0.1", row="row1", qlpm=12,
+                         coeffs=dict(b=0.7), perm=MACDONALD, args=("-dx", str(dx)),
+                         maxCo=0.1))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):

@@ -10,9 +10,11 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
 from gdf import records  # noqa: E402
 
 
-def run_tutorial(src, case, silo_args, allrun_args, info):
+def run_tutorial(src, case, silo_args, allrun_args, info, edits=()):
     """Copy tutorial src to case, run ./Allrun with allrun_args and the
-    siloCase options silo_args under /usr/bin/time, return info plus the
+    siloCase options silo_args under /usr/bin/time (with edits, a list of
+    (file, entry, value): make the case with Allrun -prepare, set those
+    entries with foamDictionary, then run the solver), return info plus the
     results: rc, wall, orificeMassFlow's steady Q and model Q, steps, solver
     CPU, Re_p and inertial share at the orifice, cells, max
     non-orthogonality and peak memory."""
@@ -22,8 +24,21 @@ def run_tutorial(src, case, silo_args, allrun_args, info):
                    stderr=subprocess.DEVNULL)
     allrun_args = list(allrun_args) + [str(a) for a in silo_args]
     t0 = time.time()
-    r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "./Allrun"] + allrun_args,
-                       cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if edits:
+        # make the case (Allrun -prepare), set the entries (file, entry,
+        # value) with foamDictionary, then run the solver as Allrun would
+        subprocess.run(["./Allrun", "-prepare"] + allrun_args, cwd=case, check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for f, entry, value in edits:
+            subprocess.run(["foamDictionary", "-entry", entry, "-set", value, f],
+                           cwd=case, check=True, stdout=subprocess.DEVNULL)
+        with open(os.path.join(case, "log.granularDarcyFoam"), "w") as log:
+            r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "granularDarcyFoam"],
+                               cwd=case, stdout=log, stderr=subprocess.PIPE, text=True)
+    else:
+        r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "./Allrun"] + allrun_args,
+                           cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                           text=True)
     res = dict(info, rc=r.returncode, wall=round(time.time() - t0, 1))
     kv = records.read_steady(case, numbers=False)
     if kv is not None:

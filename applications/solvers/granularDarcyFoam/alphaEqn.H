@@ -51,13 +51,19 @@
         );
 
         // Solid fraction c = alpha phi: d(c)/dt + div(c U) = 0 with the
-        // limited region flux times the upwind packing, itself limited by
+        // limited region flux times the face packing (upwind unless
+        // fvSchemes names interpolate(packing)), itself limited by
         // MULES to keep c in [0, phiMax] (the region grows by its source,
         // the solids do not); conservative, so the solid mass balance is
         // exact to round-off
         volScalarField& c = grainFractionPtr();
         volScalarField& packing = packingPtr();
-        grainPhi = alphaPhi*upwind<scalar>(mesh, phi).interpolate(packing);
+        grainPhi = alphaPhi*
+        (
+            packingSchemeGiven
+          ? fvc::interpolate(packing, phi, packingSchemeName)
+          : upwind<scalar>(mesh, phi).interpolate(packing)
+        );
         const scalarField cMax(mesh.nCells(), dilatancy->phiMax());
         const scalarField cMin(mesh.nCells(), Zero);
         MULES::explicitSolve

@@ -18,6 +18,27 @@ autoPtr<dilatancyModel> dilatancy
 dilatancy->writeData(Info);
 const bool dilatant(dilatancy->active());
 
+// The packing on the faces of the solid flux: upwind (first order) unless
+// system/fvSchemes names a scheme for it, e.g.
+// interpolationSchemes { interpolate(packing) vanLeer phi; }
+const word packingSchemeName("interpolate(packing)");
+const bool packingSchemeGiven
+(
+    dilatant
+ && mesh.schemesDict().subDict("interpolationSchemes").found
+    (
+        packingSchemeName
+    )
+);
+if (dilatant)
+{
+    Info<< "    packing on the faces: "
+        << (packingSchemeGiven
+            ? word(mesh.interpolationScheme(packingSchemeName)[0].wordToken())
+            : word("upwind"))
+        << " (interpolationSchemes " << packingSchemeName << ")" << nl;
+}
+
 autoPtr<volScalarField> grainFractionPtr;
 autoPtr<volScalarField> packingPtr;
 autoPtr<volScalarField> dilatationPtr;
