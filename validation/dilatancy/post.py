@@ -125,6 +125,38 @@ plt.title("Row 1, d 538 um, Q_air 12 L/min: pore pressure on the axis")
 plt.legend(fontsize=7); plt.tight_layout()
 plt.savefig(os.path.join(here, "pf_axis.png"), dpi=110); plt.close()
 
+# Eq. (17) with the runs' own gradient: does the granular response follow
+# the paper's driving-force model, Q = Q0 sqrt(1 + dpf/dz/(rho_p phi_o g)),
+# given the simulated orifice-zone gradient (zoneGradPf: volume average
+# over the sphere of radius D/2) and phi_o?
+G, XI_ROW1 = 9.81, 0.83
+PHI_O_EQ2 = XI_ROW1*0.6*(1 - 0.81*np.exp(-0.08*10/0.538))       # Eq. (2), row 1
+out.append("\n## Eq. (17) with the simulated gradient (row 1, d 538 um)\n")
+out.append("zone gradient: volume average of dpf/dz over the sphere of radius D/2 "
+           "at the orifice (`zoneGradPf`, latest sample). Eq. (17) then gives Q from it "
+           "and the run's phi_o; the gradient Eq. (23) implies is ((Q_23/Q0)^2 - 1) "
+           f"rho_p phi_o g with Eq. (2)'s phi_o = {PHI_O_EQ2:.3f}.\n")
+out.append("| run | Q_air [L/min] | Q [g/s] | Eq. 23 [g/s] | zone gradient [Pa/m] | Eq. 23's [Pa/m] "
+           "| gradient vs Eq. 23's | Eq. 17 from the run [g/s] | Q vs that |")
+out.append("|---|---|---|---|---|---|---|---|---|")
+for r in rows:
+    n = r["name"]
+    if not (n.startswith("mac-row1-q") or n.startswith("mac3D-row1-q")) or not r.get("Q"):
+        continue
+    case = os.path.join(runs, n)
+    f = os.path.join(case, "postProcessing/zoneGradPf/0/volFieldValue.dat")
+    reg = steady(case, "orificeRegionFlux")
+    if not os.path.exists(f) or not reg.get("Q"):
+        continue
+    last = [l for l in open(f) if l.strip() and not l.startswith("#")][-1]
+    gz = float(last.replace("(", " ").replace(")", " ").split()[3])
+    Q, Q23, Q0 = 1e3*float(r["Q"]), 1e3*float(r["QModel"]), 1e3*float(r["Q0Model"])
+    phio = float(r["Q"])/(RHO_P*float(reg["Q"]))
+    g23 = ((Q23/Q0)**2 - 1)*RHO_P*PHI_O_EQ2*G
+    q17 = Q0*np.sqrt(max(1 + gz/(RHO_P*phio*G), 0))
+    out.append(f"| {n} | {r['Qair_lpm']} | {Q:.2f} | {Q23:.2f} | {gz:.0f} | {g23:.0f} | "
+               f"{pct(gz, g23):+.1f} % | {q17:.2f} | {pct(Q, q17):+.1f} % |")
+
 # Q against Q_air, row 1 d 538 um
 top = os.path.abspath(os.path.join(here, "..", ".."))
 qa = np.linspace(0, 40, 41)/6e4
