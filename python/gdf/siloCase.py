@@ -45,7 +45,7 @@ Material and gas, SI units
   -phib <->             bulk volume fraction                 [0.6]
   -Qair <m3/s>          air injected at the top, whole silo  [0]
   -gasModel none|Darcy|Forchheimer                           [Forchheimer]
-  -permeability <name>  permeabilityModel in gasProperties    [Ergun]
+  -permeability Ergun|Darcy|constant  permeabilityModel in gasProperties [Ergun]
   -permeabilityCoeffs <k=v,...>  entries of its <name>Coeffs [the model's
                         defaults: Ergun A 150, B 1.75], e.g. A=180,B=1.8
                         (Macdonald et al. 1979, smooth spheres)
@@ -94,7 +94,7 @@ CASE_OPTS = {  # name: (type, default)
 }
 VARIANTS = {"3D": "3", "axi": "axi", "2D": "2", "quasi2D": "2"}
 GAS_MODELS = ("none", "Darcy", "Forchheimer")
-PERMEABILITY_MODELS = ("Ergun", "constant")
+PERMEABILITY_MODELS = ("Ergun", "Darcy", "constant")
 PRESETS = ("cylinderBottomDisk", "cylinderLateralDisk", "cylinderLateralSlot",
            "boxBottomSlot", "boxLateralSlot")
 
@@ -312,7 +312,7 @@ COMMENTS = {
     "probeStart": "axis probe line (axi: just off the axis) [m]",
     "wallFrictionGap": "quasi2D: gap of the Eq. 14 wall friction = T [m]",
     "dilatancyModel": "none | PailhaPouliquen",
-    "permeabilityModel": "Ergun | constant",
+    "permeabilityModel": "Ergun | Darcy | constant",
     "top": "gas at the top: inject (Qair, 0 = closed) | open (p_f = 0)",
 }
 

@@ -79,6 +79,12 @@ public:
         }
 
         virtual bool darcyOnly() const { return true; }
+
+        //- Write " A <A>" (no inertial term)
+        virtual void writeCoeffs(Ostream& os) const
+        {
+            os  << " A " << A_;
+        }
 };
 
 
