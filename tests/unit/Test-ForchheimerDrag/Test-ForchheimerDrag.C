@@ -62,6 +62,22 @@ int main()
         const vector g = drag.pressureGradient(vector(0, 0, -0.1), 0.6);
         close("Ergun: vector form is along w", g.z(), -5613.067640027086, 1e-12);
 
+        // Macdonald et al. (1979), smooth spheres: ErgunCoeffs A 180, B 1.8
+        ForchheimerDrag mac
+        (
+            dragDict("permeabilityModel Ergun; ErgunCoeffs { A 180; B 1.8; }"), d
+        );
+        close("Ergun A 180: kappa_v(0.6, 538um) = 0.4^3 d^2/(180 0.36)",
+            mac.kappaV(0.6), 2.858706172839507e-10, 1e-12);
+        close("Ergun A 180, B 1.8: pressure drop at w = 0.1 m/s",
+            mac.pressureGradient(0.1, 0.6), 6672.948826025067, 1e-12);
+        expectFatal("ErgunCoeffs with an unknown keyword stops",
+            [&](){ ForchheimerDrag
+            (
+                dragDict("permeabilityModel Ergun; ErgunCoeffs { AA 180; }"), d
+            ); },
+            {"AA", "ErgunCoeffs"});
+
         ForchheimerDrag drag2
         (
             dragDict("permeabilityModel Ergun;"),
