@@ -104,8 +104,13 @@ out.append("| run | permeability | t [s] | far [Pa/m] | vs 3856 | intercept [Pa]
            "| near, two lines [Pa/m] | vs 58010 | near, z < D/4 [Pa/m] | vs 58010 |")
 out.append("|---|---|---|---|---|---|---|---|---|---|---|")
 plt.figure(figsize=(6.4, 4.4))
-for name, perm in (("pred-row1-q12", "Ergun 150/1.75"), ("mac-row1-q12", "Macdonald 180/1.8"),
-                   ("mac3D-row1-q12", "Macdonald, 3D")):
+for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
+                   ("macmesh-row1-q12-dx2", "Macdonald, axi dx 2 mm"),
+                   ("mac-row1-q12", "Macdonald, axi dx 1 mm (main job)"),
+                   ("macmesh-row1-q12-dx0.5", "Macdonald, axi dx 0.5 mm"),
+                   ("macmesh3D-row1-q12-dx6", "Macdonald, 3D dx 6/3 mm"),
+                   ("mac3D-row1-q12", "Macdonald, 3D dx 4/2 mm (tutorial)"),
+                   ("macmesh3D-row1-q12-dx3", "Macdonald, 3D dx 3/1.5 mm")):
     s = axis_slopes(os.path.join(runs, name))
     if not s:
         continue
