@@ -189,6 +189,18 @@ if "dt" in want:
         jobs.append(dict(name=f"dt-row1-q12-dx{dx}-maxCo0.1", row="row1", qlpm=12,
                          coeffs=dict(b=0.7), perm=MACDONALD, args=("-dx", str(dx)),
                          maxCo=0.1))
+if "fpe" in want:
+    # bev-D20-b0.7 stops on a floating-point exception in GAMGSolver::scale
+    # (p_rgh) at t = 0.117 s, every time: the same run without GAMG's
+    # correction scaling, and with PCG for p_rgh
+    # (p_rghFinal is set too: foamDictionary writes the $p_rgh it expanded)
+    pcg = "{ solver PCG; preconditioner DIC; tolerance 1e-8; relTol %s; }"
+    for tag, e in (("noScale", [("system/fvSolution", f"solvers/{s}/scaleCorrection", "false")
+                                for s in ("p_rgh", "p_rghFinal")]),
+                   ("PCG", [("system/fvSolution", "solvers/p_rgh", pcg % "0.01"),
+                            ("system/fvSolution", "solvers/p_rghFinal", pcg % "0")])):
+        jobs.append(dict(name=f"fpe{tag}-bev-D20-b0.7", row="row1", qlpm=0, top_bc="open",
+                         coeffs=dict(b=0.7), endTime=0.24, args=("-D", "20"), edits=e))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):

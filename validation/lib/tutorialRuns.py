@@ -34,7 +34,9 @@ def run_tutorial(src, case, silo_args, allrun_args, info, edits=()):
                            cwd=case, check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(case, "log.granularDarcyFoam"), "w") as log:
             r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "granularDarcyFoam"],
-                               cwd=case, stdout=log, stderr=subprocess.PIPE, text=True)
+                               cwd=case, stdout=log, stderr=subprocess.PIPE, text=True,
+                               env=dict(os.environ, PWD=os.path.abspath(case)))
+            log.write(r.stderr)                  # a crash's stack trace
     else:
         r = subprocess.run(["/usr/bin/time", "-f", "maxRSS %M", "./Allrun"] + allrun_args,
                            cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
