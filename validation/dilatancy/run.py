@@ -201,6 +201,13 @@ if "fpe" in want:
                             ("system/fvSolution", "solvers/p_rghFinal", pcg % "0")])):
         jobs.append(dict(name=f"fpe{tag}-bev-D20-b0.7", row="row1", qlpm=0, top_bc="open",
                          coeffs=dict(b=0.7), endTime=0.24, args=("-D", "20"), edits=e))
+if "muw" in want:
+    # the thin boxes without air against Eq. (1)/(24): their Coulomb wall
+    # friction muW (0.1, the paper's value after Staron et al.) at 0.2 and 0.3
+    for r in ("row4", "row5"):
+        for mu in (0.2, 0.3):
+            jobs.append(dict(name=f"muw{mu}-open-{r}", row=r, qlpm=0, top_bc="open",
+                             coeffs=dict(b=0.7), endTime=0.4, args=("-muW", str(mu))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):
