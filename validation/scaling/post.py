@@ -92,24 +92,34 @@ if par:
                      f"{1000*fnum(s, 'Q'):.4f} / {1000*fnum(p, 'Q'):.4f} |")
     lines.append("")
 
-fig, ax = plt.subplots(figsize=(6, 4.5))
-for i, (s, (c, y)) in enumerate(series.items()):
-    e = fit(c, y)
-    ok = np.isfinite(y)
-    a = np.polyfit(np.log(np.asarray(c)[ok]), np.log(np.asarray(y)[ok]), 1)
-    cc = np.array([min(c), max(c)])
-    ax.loglog(c, y, "o", color=f"C{i}", label=f"{s} (exponent {e:.2f})",
-              ms=7 if s in ("old", "UrelPf") else 4)
-    ax.loglog(cc, np.exp(np.polyval(a, np.log(cc))), "-", color=f"C{i}",
-              lw=1.5 if s in ("old", "UrelPf") else 0.6)
-c0 = np.array([3e3, 7e4])
-ax.loglog(c0, 0.035*(c0/3562)**1.1, "k:", lw=0.8, label="cells^1.1")
-ax.set_xlabel("cells")
-ax.set_ylabel("solver CPU per step [s]")
-ax.set_title("Row 1 3D: CPU per step against cells (old = before, UrelPf = adopted;\n"
+fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.8))
+# left: the first study; right: the second pf study (tags -s2*), the
+# template and the adopted pfRel2NC500 of every pass that ran both
+first = {s: v for s, v in series.items() if "-s2" not in s}
+second = {s: v for s, v in series.items()
+          if "-s2" in s and s.split("-")[0] in ("template", "pfRel2NC500")
+          and "pfRel2NC500-" + s.split("-", 1)[1] in series}
+for axis, group, big in ((ax, first, ("old", "UrelPf")), (ax2, second, ())):
+    for i, (s, (c, y)) in enumerate(group.items()):
+        e = fit(c, y)
+        ok = np.isfinite(y)
+        a = np.polyfit(np.log(np.asarray(c)[ok]), np.log(np.asarray(y)[ok]), 1)
+        cc = np.array([min(c), max(c)])
+        col = f"C{i}" if axis is ax else ("C0" if s.startswith("template") else "C3")
+        axis.loglog(c, y, "o", color=col, label=f"{s} (exponent {e:.2f})",
+                    ms=7 if s in big else 4)
+        axis.loglog(cc, np.exp(np.polyval(a, np.log(cc))), "-", color=col,
+                    lw=1.5 if s in big else 0.6)
+    c0 = np.array([3e3, 7e4])
+    axis.loglog(c0, 0.035*(c0/3562)**1.1, "k:", lw=0.8, label="cells^1.1")
+    axis.set_xlabel("cells")
+    axis.set_ylabel("solver CPU per step [s]")
+    axis.grid(alpha=0.3, which="both")
+    axis.legend(fontsize=6)
+ax.set_title("First study: U and pfFinal relTol (old = before, UrelPf = adopted;\n"
              "template = old's first run; two passes at load 6 and 3)", fontsize=8)
-ax.grid(alpha=0.3, which="both")
-ax.legend(fontsize=7)
+ax2.set_title("Second pf study: template (blue) against pfRel2NC500 (red, adopted),\n"
+              "eight passes back to back, load 0.5-2.7", fontsize=8)
 fig.tight_layout()
 fig.savefig(os.path.join(here, "scaling.png"), dpi=120)
 open(os.path.join(here, "tables.md"), "w").write("\n".join(lines) + "\n")

@@ -44,6 +44,40 @@ SETTINGS = {
                        'directSolveCoarsest yes; }\n    pfFinal { $pf; relTol 0; }'},
 }
 
+
+def _pf(extra="", rel="0.05", tol="1e-10", solver="solver GAMG; smoother DIC;", final=None):
+    """pf / pfFinal lines: the template's (GAMG/DIC, relTol 0.05 / 1e-3,
+    tolerance 1e-10) with the options in extra on both."""
+    f = final if final is not None else f"{solver} tolerance {tol}; relTol 1e-3;{extra}"
+    return (f"pf {{ {solver} tolerance {tol}; relTol {rel};{extra} }}\n"
+            f"    pfFinal {{ {f} }}")
+
+
+# second pf study (validation/scaling README, "pf solver settings (second
+# study)"): the template's pf lines with one change each; "gas" entries
+# are (pattern, replacement) edits of constant/gasProperties
+_PCG = ("solver PCG; preconditioner { preconditioner GAMG; smoother DIC; "
+        "tolerance 1e-10; relTol 0; }")
+SETTINGS.update({
+    "pfTmpl": {"pf": _pf()},                       # the template's lines, written out
+    "pfRel1": {"pf": _pf(rel="0.1")},
+    "pfRel2": {"pf": _pf(rel="0.2")},
+    "pfTol8": {"pf": _pf(tol="1e-8")},
+    "pfGS": {"pf": _pf(solver="solver GAMG; smoother GaussSeidel;")},
+    "pfDICGS": {"pf": _pf(solver="solver GAMG; smoother DICGaussSeidel;")},
+    "pfNC100": {"pf": _pf(" nCellsInCoarsestLevel 100;")},
+    "pfNC500": {"pf": _pf(" nCellsInCoarsestLevel 500;")},
+    "pfMerge2": {"pf": _pf(" mergeLevels 2;")},
+    "pfAlg": {"pf": _pf(" agglomerator algebraicPair;")},
+    "pfPost1": {"pf": _pf(" nPostSweeps 1;")},
+    "pfPre1": {"pf": _pf(" nPreSweeps 1; nPostSweeps 1;")},
+    "pfPCG": {"pf": _pf(solver=_PCG)},
+    "pfRel2NC100": {"pf": _pf(" nCellsInCoarsestLevel 100;", rel="0.2")},
+    "pfRel2NC500": {"pf": _pf(" nCellsInCoarsestLevel 500;", rel="0.2")},
+    "pfRel2NC250": {"pf": _pf(" nCellsInCoarsestLevel 250;", rel="0.2")},
+    "FT3": {"gas": [(r"^ForchheimerTolerance\s+\S+;", "ForchheimerTolerance 1e-3;")]},
+})
+
 KEYS = ["name", "level", "settings", "ranks", "cells", "steps", "deltaT", "CoMax",
         "cpu", "cpuPerStep", "clockPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",
         "tU", "tp_rgh", "tpf", "talpha", "tOther"]
@@ -84,8 +118,17 @@ def setup(case, level, settings, steps):
     if "U" in s:
         t = re.sub(r'^\s*"U\.\*" \{.*\}.*$', "    " + s["U"], t, flags=re.M)
     if "pf" in s:
-        t = re.sub(r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}", "    " + s["pf"], t, flags=re.M)
+        t, n = re.subn(r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}", lambda m: "    " + s["pf"], t, flags=re.M)
+        if n != 1:
+            sys.exit(f"{settings}: pf lines not found in {fv}")
     open(fv, "w").write(t)
+    for pat, rep in s.get("gas", []):
+        gp = os.path.join(case, "constant", "gasProperties")
+        t = open(gp).read()
+        t, n = re.subn(pat, rep, t, flags=re.M)
+        if n != 1:
+            sys.exit(f"{settings}: {pat} not found in {gp}")
+        open(gp, "w").write(t)
 
 
 def profile(case):

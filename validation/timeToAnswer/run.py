@@ -257,6 +257,31 @@ for _t in ("cylinderBottomDisk/axi",):
     TUTRUNS[tut_name(_t, "noDilDefault")] = (_t, ["-dilatancy", "none"], [],
                                              "default, dilatancy none")
 
+# the second pf study (validation/scaling, "pf solver settings (second
+# study)"): the template as it is ("s2tmpl") against one pf setting of that
+# study ("s2<setting>"), run back to back:
+#   validation/timeToAnswer/run.py tut_cylinderBottomDisk_axi_s2tmpl tut_cylinderBottomDisk_axi_s2pfRel2 ...
+PF2 = {
+    "pfRel2": ("    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.2; }\n"
+               "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; }"),
+    "pfRel2NC100": ("    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.2; nCellsInCoarsestLevel 100; }\n"
+                    "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; nCellsInCoarsestLevel 100; }"),
+    "pfRel2NC500": ("    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.2; nCellsInCoarsestLevel 500; }\n"
+                    "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; nCellsInCoarsestLevel 500; }"),
+    "pfRel2NC250": ("    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.2; nCellsInCoarsestLevel 250; }\n"
+                    "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; nCellsInCoarsestLevel 250; }"),
+    "pfNC500": ("    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; nCellsInCoarsestLevel 500; }\n"
+                "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; nCellsInCoarsestLevel 500; }"),
+}
+for _t in ("cylinderBottomDisk/axi", "cylinderBottomDisk/3D", "cylinderLateralDisk",
+           "boxBottomSlot/3D"):
+    for _r in ("", "_r2", "_r3", "_r4"):   # repeats (_r2, _r4 in the reverse order)
+        TUTRUNS[tut_name(_t, "s2tmpl" + _r)] = (_t, [], [], "default (second pf study, template)")
+        for _k, _v in PF2.items():
+            TUTRUNS[tut_name(_t, "s2" + _k + _r)] = (
+                _t, [], [("system/fvSolution", r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}", _v)],
+                "default, pf " + _k + " (second pf study)")
+
 
 def main(argv):
     out = os.path.join(here, "results.csv")
