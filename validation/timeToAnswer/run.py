@@ -274,8 +274,8 @@ PF2 = {
                 "    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; nCellsInCoarsestLevel 500; }"),
 }
 for _t in ("cylinderBottomDisk/axi", "cylinderBottomDisk/3D", "cylinderLateralDisk",
-           "boxBottomSlot/3D"):
-    for _r in ("", "_r2", "_r3", "_r4"):   # repeats (_r2, _r4 in the reverse order)
+           "boxBottomSlot/3D", "boxLateralSlot/3D"):
+    for _r in ("", "_r2", "_r3", "_r4", "_r5"):   # repeats (_r2, _r4 in the reverse order)
         TUTRUNS[tut_name(_t, "s2tmpl" + _r)] = (_t, [], [], "default (second pf study, template)")
         for _k, _v in PF2.items():
             TUTRUNS[tut_name(_t, "s2" + _k + _r)] = (
