@@ -257,6 +257,18 @@ for _t in ("cylinderBottomDisk/axi",):
     TUTRUNS[tut_name(_t, "noDilDefault")] = (_t, ["-dilatancy", "none"], [],
                                              "default, dilatancy none")
 
+# the gas model's cost on the main job as it is (dilatant, Macdonald): dry,
+# Darcy and Forchheimer, to a fixed 0.1 s without steadyStop ("gasFix")
+# and to their steady stop ("gasStop")
+for _g in ("none", "Darcy", "Forchheimer"):
+    TUTRUNS[tut_name("cylinderBottomDisk/axi", "gasFix" + _g)] = (
+        "cylinderBottomDisk/axi", ["-gasModel", _g, "-endTime", "0.1"],
+        [("system/controlDict", r"^\s*steadyStop .*\n", "")],
+        f"default, gasModel {_g}, fixed end 0.1 s")
+    TUTRUNS[tut_name("cylinderBottomDisk/axi", "gasStop" + _g)] = (
+        "cylinderBottomDisk/axi", ["-gasModel", _g], [],
+        f"default, gasModel {_g}, steady stop")
+
 # the second pf study (validation/scaling, "pf solver settings (second
 # study)"): the template as it is ("s2tmpl") against one pf setting of that
 # study ("s2<setting>"), run back to back:
