@@ -31,6 +31,12 @@ F = {
     "dilatant 3D (b 0.7), steady stop": [("dx 6", rd.get("mesh3D-row1-q12-dx6")),
                                          ("dx 4", rd.get("pred-row1-3D-q12")),
                                          ("dx 3", rd.get("mesh3D-row1-q12-dx3"))],
+    "dilatant axi, Macdonald (main job)": [("dx 2", rd.get("macmesh-row1-q12-dx2")),
+                                           ("dx 1", rd.get("mac-row1-q12")),
+                                           ("dx 0.5", rd.get("macmesh-row1-q12-dx0.5"))],
+    "dilatant 3D, Macdonald (3D tutorial)": [("dx 6", rd.get("macmesh3D-row1-q12-dx6")),
+                                             ("dx 4", rd.get("mac3D-row1-q12")),
+                                             ("dx 3", rd.get("macmesh3D-row1-q12-dx3"))],
 }
 pts = []
 for fam, runs in F.items():
@@ -49,7 +55,7 @@ with open(os.path.join(here, "experiments.csv"), "w") as f:
         w.writerow({k: (f"{x:.5g}" if isinstance(x, float) else x) for k, x in p.items()})
 
 fig, axs = plt.subplots(1, 2, figsize=(11, 4.6), sharex=True)
-mk = dict(zip(F, ("s", "v", "D", "o", "^")))
+mk = dict(zip(F, ("s", "v", "D", "o", "^", "P", "X")))
 for fam in F:
     pp = [p for p in pts if p["family"] == fam]
     if not pp:
