@@ -265,6 +265,12 @@ for _g in ("none", "Darcy", "Forchheimer"):
         "cylinderBottomDisk/axi", ["-gasModel", _g, "-endTime", "0.1"],
         [("system/controlDict", r"^\s*steadyStop .*\n", "")],
         f"default, gasModel {_g}, fixed end 0.1 s")
+    TUTRUNS[tut_name("cylinderBottomDisk/axi", "gasFixFT3" + _g)] = (
+        "cylinderBottomDisk/axi", ["-gasModel", _g, "-endTime", "0.1"],
+        [("system/controlDict", r"^\s*steadyStop .*\n", ""),
+         ("constant/gasProperties", r"^ForchheimerTolerance\s+.*;",
+          "ForchheimerTolerance 1e-3;")],
+        f"default, gasModel {_g}, fixed end 0.1 s, ForchheimerTolerance 1e-3")
     TUTRUNS[tut_name("cylinderBottomDisk/axi", "gasStop" + _g)] = (
         "cylinderBottomDisk/axi", ["-gasModel", _g], [],
         f"default, gasModel {_g}, steady stop")
