@@ -19,6 +19,8 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   pred   : every point again with the calibrated b (B_CAL)
   mac3D  : the row 1 points (d 538 um) in 3D, Macdonald's constants
   macmesh: the mesh study (axi dx 2, 0.5 mm; 3D 6/3, 3/1.5 mm) with them
+  macmesh2: the open top and 24 L/min on axi dx 2 and 0.5 mm with them
+  macmeshns: 12 L/min on the three axi meshes without the pore-gas source
   mac    : the pred points with Macdonald et al.'s (1979) permeability
            constants for smooth spheres (ErgunCoeffs A 180, B 1.8)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
@@ -208,6 +210,23 @@ if "muw" in want:
         for mu in (0.2, 0.3):
             jobs.append(dict(name=f"muw{mu}-open-{r}", row=r, qlpm=0, top_bc="open",
                              coeffs=dict(b=0.7), endTime=0.4, args=("-muW", str(mu))))
+if "macmesh2" in want:
+    # the calibration point (open top) and 24 L/min on the axi dx 2 and 0.5
+    # mm meshes, Macdonald's constants (dx 1: mac-row1-open, mac-row1-q24)
+    for dx in (2, 0.5):
+        jobs.append(dict(name=f"macmesh-row1-open-dx{dx}", row="row1", qlpm=0,
+                         top_bc="open", coeffs=dict(b=0.7), perm=MACDONALD,
+                         endTime=0.3, args=("-dx", str(dx))))
+        jobs.append(dict(name=f"macmesh-row1-q24-dx{dx}", row="row1", qlpm=24,
+                         coeffs=dict(b=0.7), perm=MACDONALD, endTime=0.3,
+                         args=("-dx", str(dx))))
+if "macmeshns" in want:
+    # row 1 at 12 L/min on the three axi meshes without the pore-gas source
+    # of the dilation (poreGasSource no): is the mesh step in that coupling?
+    for dx in (2, 1, 0.5):
+        jobs.append(dict(name=f"macmeshns-row1-q12-dx{dx}", row="row1", qlpm=12,
+                         coeffs=dict(b=0.7, poreGasSource="no"), perm=MACDONALD,
+                         endTime=0.3, args=("-dx", str(dx))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):
