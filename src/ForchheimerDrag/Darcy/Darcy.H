@@ -80,6 +80,12 @@ public:
 
         virtual bool darcyOnly() const { return true; }
 
+        //- Only A: a B in DarcyCoeffs would be silently unused
+        virtual wordList coeffNames() const
+        {
+            return wordList({"A"});
+        }
+
         //- Write " A <A>" (no inertial term)
         virtual void writeCoeffs(Ostream& os) const
         {

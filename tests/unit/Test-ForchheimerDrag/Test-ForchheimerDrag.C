@@ -122,6 +122,12 @@ int main()
     {
         ForchheimerDrag darcy(dragDict("permeabilityModel Darcy;"), d);
         check("Darcy: darcyOnly()", darcy.darcyOnly(), "false");
+        expectFatal("DarcyCoeffs with B (no inertial term) stops",
+            [&](){ ForchheimerDrag
+            (
+                dragDict("permeabilityModel Darcy; DarcyCoeffs { B 1.8; }"), d
+            ); },
+            {"B", "DarcyCoeffs"});
         close("Darcy: linear pressure drop at w = 0.1 m/s",
             darcy.pressureGradient(0.1, 0.6), 1.8e-5/3.430447407407408e-10*0.1,
             1e-12);
