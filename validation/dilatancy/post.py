@@ -209,6 +209,7 @@ for D in (15, 20):
     for m in ("b0.7", "none"):
         D_RUNS[(m, D)] = f"bev-D{D}-{m}"
 byname = {r["name"]: r for r in rows}
+NL_B = os.environ.get("NL_B", "1.1")   # b of the l = 2 mm mesh series
 
 
 def q_of(name):
@@ -234,6 +235,64 @@ def eq1(D):
     l = [l for l in t.splitlines() if l and l[0].isdigit()][0]
     return float(l.split(",")[2])
 
+
+# Mesh convergence: observed order and Richardson extrapolation over three meshes
+def richardson(hs, qs):
+    """Observed order p of q(h) = q0 + c h^p through three (h, q), h
+    descending, and the extrapolated q0; None where the steps are not
+    monotone (or p is outside 0.2-4)"""
+    (h1, h2, h3), (q1, q2, q3) = hs, qs
+    d12, d23 = q1 - q2, q2 - q3
+    if d12 == 0 or d23 == 0 or d12*d23 < 0:
+        return None, None
+    r = d12/d23
+    f = lambda p: (h1**p - h2**p)/(h2**p - h3**p) - r
+    lo, hi = 0.2, 4.0
+    if f(lo)*f(hi) > 0:
+        return None, None
+    for _ in range(60):
+        mid = 0.5*(lo + hi)
+        lo, hi = (mid, hi) if f(lo)*f(mid) > 0 else (lo, mid)
+    pp = 0.5*(lo + hi)
+    c = d23/(h2**pp - h3**pp)
+    return pp, q3 - c*h3**pp
+
+
+MESH_SERIES = [
+    ("axi, 12 L/min (b 0.7)", (2, 1, 0.5),
+     ("macmesh-row1-q12-dx2", "mac-row1-q12", "macmesh-row1-q12-dx0.5")),
+    ("axi, 24 L/min (b 0.7)", (2, 1, 0.5),
+     ("macmesh-row1-q24-dx2", "mac-row1-q24", "macmesh-row1-q24-dx0.5")),
+    ("axi, open top (b 0.7)", (2, 1, 0.5),
+     ("macmesh-row1-open-dx2", "mac-row1-open", "macmesh-row1-open-dx0.5")),
+    ("axi, 12 L/min, no pore-gas source", (2, 1, 0.5),
+     tuple(f"macmeshns-row1-q12-dx{h}" for h in (2, 1, 0.5))),
+    ("axi, 12 L/min, none (Ergun 150/1.75)", (2, 1, 0.5),
+     tuple(f"meshnone-row1-q12-dx{h}" for h in (2, 1, 0.5))),
+    ("3D, 12 L/min (b 0.7; dx 6/4/3 mm)", (6, 4, 3),
+     ("macmesh3D-row1-q12-dx6", "mac3D-row1-q12", "macmesh3D-row1-q12-dx3")),
+] + [(f"axi, 12 L/min, I filtered over l = {l} mm (b 0.7)", (2, 1, 0.5),
+      tuple(f"nl{l}-row1-q12-dx{h}" for h in (2, 1, 0.5))) for l in ("0.5", "1", "2")] \
+  + [(f"axi, {lab}, l = 2 mm, b {NL_B}", (2, 1, 0.5),
+      tuple(f"nl2b{NL_B}-row1-{tag}-dx{h}" for h in (2, 1, 0.5)))
+     for tag, lab in (("open", "open top"), ("q12", "12 L/min"), ("q24", "24 L/min"))]
+out.append("\n## Mesh convergence: observed order and Richardson extrapolation\n")
+out.append("Q against Eq. (1) (open top) or Eq. (23) on three meshes; p is the observed "
+           "order of Q = Q0 + c dx^p through the three points and Q0 the extrapolated "
+           "(dx -> 0) value; '-' where the steps are not monotone. For the axi meshes "
+           "(ratio 2) p = log2(step 2->1 / step 1->0.5).\n")
+out.append("| series | Q [g/s] on the three meshes | against the model | observed order p | extrapolated Q [g/s] | against the model |")
+out.append("|---|---|---|---|---|---|")
+for lab, hs, names in MESH_SERIES:
+    rs = [byname.get(n) for n in names]
+    if not all(r and r.get("Q") and r.get("rc") == "0" for r in rs):
+        continue
+    qs = [1e3*float(r["Q"]) for r in rs]
+    m = 1e3*float(rs[0]["Q0Model"] if rs[0]["top"] == "open" else rs[0]["QModel"])
+    pp, q0 = richardson(hs, qs)
+    out.append(f"| {lab} | {' / '.join(f'{q:.2f}' for q in qs)} | "
+               f"{' / '.join(f'{pct(q, m):+.1f}' for q in qs)} % | "
+               + (f"{pp:.2f} | {q0:.2f} | {pct(q0, m):+.1f} % |" if pp else "- | | |"))
 
 out.append("\n## Beverloo, open top: Q against D (row 1 silo L 60 mm, d 538 um, axi dx 1 mm)\n")
 out.append("Eq. (1): Q0 = C0 phib rho_p (1 - alpha_D exp(-beta D/d)) pi D^2/4 sqrt(g D), "

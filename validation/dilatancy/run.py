@@ -23,6 +23,8 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   macmeshns: 12 L/min on the three axi meshes without the pore-gas source
   mac    : the pred points with Macdonald et al.'s (1979) permeability
            constants for smooth spheres (ErgunCoeffs A 180, B 1.8)
+  nl     : row 1 at 12 L/min on the axi dx 2 / 1 / 0.5 mm meshes with the
+           I of the rate law filtered over l = 0.5, 1, 2 mm (nonlocalLength)
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
   meshnone : the same three axi meshes without dilatancy, today's numerics
   open   : rows 2-5 and row 1 in 3D with the top open and no air, b 0.7
@@ -227,6 +229,30 @@ if "macmeshns" in want:
         jobs.append(dict(name=f"macmeshns-row1-q12-dx{dx}", row="row1", qlpm=12,
                          coeffs=dict(b=0.7, poreGasSource="no"), perm=MACDONALD,
                          endTime=0.3, args=("-dx", str(dx))))
+if "nl" in want:
+    # the I of the rate law filtered over a grain-scale length l
+    # (nonlocalLength): row 1 at 12 L/min on the three axi meshes, l = 0.5,
+    # 1, 2 mm (about 1, 2, 4 d), b 0.7 unchanged
+    for l in (0.5e-3, 1e-3, 2e-3):
+        for dx in (2, 1, 0.5):
+            jobs.append(dict(name=f"nl{l*1e3:g}-row1-q12-dx{dx}", row="row1", qlpm=12,
+                             coeffs=dict(b=0.7, nonlocalLength=l), perm=MACDONALD,
+                             endTime=0.3, args=("-dx", str(dx))))
+if "nlcal" in want:
+    # l = 2 mm: the calibration point (open top, dx 1 mm) at b 0.7, 1, 1.4
+    for b in (0.7, 1.0, 1.4):
+        jobs.append(dict(name=f"nl2-b{b}-row1-open", row="row1", qlpm=0, top_bc="open",
+                         coeffs=dict(b=b, nonlocalLength=2e-3), perm=MACDONALD,
+                         endTime=0.3))
+if "nlmesh" in want:
+    # l = 2 mm with b recalibrated on the open top (NL_B, default 1.1): the
+    # open top, 12 and 24 L/min on the three axi meshes
+    bn = float(os.environ.get("NL_B", "1.1"))
+    for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
+        for dx in (1, 2, 0.5):
+            jobs.append(dict(name=f"nl2b{bn:g}-row1-{tag}-dx{dx}", row="row1", qlpm=q,
+                             top_bc=tb, coeffs=dict(b=bn, nonlocalLength=2e-3),
+                             perm=MACDONALD, endTime=0.3, args=("-dx", str(dx))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):

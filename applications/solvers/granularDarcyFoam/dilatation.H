@@ -11,7 +11,7 @@
 if (dilatant)
 {
     const volScalarField gammaDot(granularViscosityModel::shearRate(U));
-    const volScalarField In(rheology->I(gammaDot, p));
+    const volScalarField In(dilatancy->rateLawI(rheology->I(gammaDot, p)));
     const tmp<volScalarField> tS
     (
         dilatancy->dilatationRate

@@ -87,6 +87,13 @@ Foam::scalar Foam::dilatancyModels::PailhaPouliquen::phiEq
 }
 
 
+Foam::scalar Foam::dilatancyModels::PailhaPouliquen::ISaturation() const
+{
+    // phib/(1 + b I) = phiMin
+    return b_ > 0 ? (phib_/phiMin_ - 1)/b_ : GREAT;
+}
+
+
 Foam::scalar Foam::dilatancyModels::PailhaPouliquen::tanPsi
 (
     const scalar phi,
@@ -116,6 +123,11 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
         << "    K " << K_ << ", b " << b_ << ", phiMin " << phiMin_
         << ", phiMax " << phiMax_ << ", tanPsiMax " << tanPsiMax_
         << ", phib " << phib_ << nl;
+    if (nonlocalLength_ > 0)
+    {
+        os  << "    I of the rate law filtered over nonlocalLength "
+            << nonlocalLength_ << " m" << nl;
+    }
 }
 
 

@@ -56,6 +56,7 @@ Usage
         phiMax      0.64;   // ceiling of phi (random close packing)
         tanPsiMax   0.4;    // clip of tan(psi)
         dilatationRelaxationTime 3e-3;  // lag of the imposed dilation [s]
+        nonlocalLength 0;   // grain-scale filter of I in the rate law [m]
     }
     \endverbatim
 
@@ -67,7 +68,17 @@ Usage
         phiMax    | ceiling of phi, in [phib, 1)              | no       | max(0.64, phib)
         tanPsiMax | clip of the dilatancy angle, (0, 1]       | no       | 0.4
         dilatationRelaxationTime | lag of the imposed dilation [s] (numerical: 1 ms leaves Q_i oscillating step to step in most silos, 3 ms does not; validation/dilatancy) | no | 3e-3
+        nonlocalLength | length l [m] of the Helmholtz filter I_l - l^2 lap(I_l) = min(I, I_sat) whose I_l the rate law uses (0: the local I); needs the solver Inonlocal in system/fvSolution | no | 0
+        poreGasSource | the dilation is the source of the pore-pressure equation (no: only to study its effect) | no | yes
     \endtable
+
+    With nonlocalLength > 0 the dilation near the orifice rim, where the
+    local shear rate and I grow without bound as the mesh is refined, is
+    spread over l, as the cooperative length of the nonlocal rheologies
+    (a few grain diameters: Kamrin and Koval 2012, Bouzid et al. 2013).
+    I_sat = (phib/phiMin - 1)/b is where phi_eq reaches its floor: the clip
+    leaves the local law unchanged and keeps I = GREAT (p = 0) out of the
+    filter.
 
     Sources: K of order 1-5 (Pailha and Pouliquen 2009 fitted K = 4.09 to
     the dilatancy of glass beads under water); the clip 0.4 is SedFoam's.
@@ -155,6 +166,7 @@ public:
         scalar tanPsiMax() const { return tanPsiMax_; }
 
         virtual scalar phiEq(const scalar I) const;
+        virtual scalar ISaturation() const;
         virtual scalar tanPsi(const scalar phi, const scalar I) const;
         virtual scalar dTanPsiDphi(const scalar phi, const scalar I) const;
         virtual void writeData(Ostream& os) const;

@@ -18,6 +18,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "dilatancyModel.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
 #include "checkedEntries.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -41,7 +44,8 @@ Foam::dilatancyModel::dilatancyModel
     coeffs_(checkedEntries::coeffsDict(dict, type + "Coeffs")),
     phib_(phib),
     relaxationTime_(0),
-    poreGasSource_(true)
+    poreGasSource_(true),
+    nonlocalLength_(0)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
     // the coefficients then come from their defaults
@@ -54,6 +58,9 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
+    nonlocalLength_ = checkedEntries::getOrDefault(coeffs_,
+        "nonlocalLength", dimLength, 0,
+        checkedEntries::nonNegative()).value();
 
 }
 
@@ -111,6 +118,52 @@ Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::phiEq
         pi[celli] = phiEq(I[celli]);
     }
     return tphi;
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::rateLawI
+(
+    const volScalarField& I
+) const
+{
+    if (nonlocalLength_ <= 0)
+    {
+        return tmp<volScalarField>::New("Ilocal", I);
+    }
+
+    // phi_eq is flat beyond ISaturation: clipping there leaves the local
+    // law unchanged and keeps I = GREAT (p = 0) out of the filter
+    const scalar Isat = ISaturation();
+    tmp<volScalarField> tIl
+    (
+        new volScalarField
+        (
+            IOobject("Inonlocal", I.time().timeName(), I.mesh()),
+            I.mesh(),
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+    volScalarField& Il = tIl.ref();
+    volScalarField Ic("Iclipped", Il);
+    Ic.primitiveFieldRef() = min(max(I.primitiveField(), scalar(0)), Isat);
+    Ic.correctBoundaryConditions();
+
+    fvScalarMatrix IlEqn
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, 1.0), Il)
+      - fvm::laplacian
+        (
+            dimensionedScalar("l2", sqr(dimLength), sqr(nonlocalLength_)),
+            Il
+        )
+     ==
+        Ic
+    );
+    IlEqn.solve(I.mesh().solverDict("Inonlocal"));
+    Il.primitiveFieldRef() = min(max(Il.primitiveField(), scalar(0)), Isat);
+    Il.correctBoundaryConditions();
+    return tIl;
 }
 
 

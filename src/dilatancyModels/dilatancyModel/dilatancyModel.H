@@ -109,6 +109,10 @@ protected:
         //- Is the dilation the source of the pore-pressure equation?
         bool poreGasSource_;
 
+        //- Length of the grain-scale (Helmholtz) filter of the inertial
+        //  number of the rate law [m]; 0: local (no filter)
+        scalar nonlocalLength_;
+
 
 public:
 
@@ -178,6 +182,10 @@ public:
             //  (poreGasSource, default yes; no only to study its effect)
             bool poreGasSource() const { return poreGasSource_; }
 
+            //- Length of the filter of I in the rate law (nonlocalLength,
+            //  default 0 m: the local I)
+            scalar nonlocalLength() const { return nonlocalLength_; }
+
             //- Floor of the packing fraction
             virtual scalar phiMin() const = 0;
 
@@ -189,6 +197,10 @@ public:
 
             //- Equilibrium packing fraction at the inertial number I
             virtual scalar phiEq(const scalar I) const = 0;
+
+            //- Inertial number beyond which phi_eq no longer changes (it
+            //  has reached its floor); GREAT if it never saturates
+            virtual scalar ISaturation() const { return GREAT; }
 
             //- Dilatancy angle tan(psi) at packing phi and inertial number I
             virtual scalar tanPsi(const scalar phi, const scalar I) const = 0;
@@ -233,6 +245,13 @@ public:
             //- Equilibrium packing field phi_eq(I)
             tmp<volScalarField> phiEq(const volScalarField& I) const;
 
+            //- The inertial number the rate law sees: I itself, or with a
+            //  nonlocalLength l > 0 the solution I_l of the Helmholtz
+            //  filter I_l - l^2 laplacian(I_l) = min(I, ISaturation())
+            //  (zero gradient on the walls and openings; linear solver
+            //  Inonlocal of system/fvSolution)
+            tmp<volScalarField> rateLawI(const volScalarField& I) const;
+
             //- Dilation rate of the granular share of a cell over a time
             //  step, alpha div(u_p) [1/s]: the mixture divergence
             tmp<volScalarField> dilatationRate
@@ -248,7 +267,10 @@ public:
         //- Names of the coefficients the model reads from <type>Coeffs
         virtual wordList coeffNames() const
         {
-            return wordList({"dilatationRelaxationTime", "poreGasSource"});
+            return wordList
+            (
+                {"dilatationRelaxationTime", "poreGasSource", "nonlocalLength"}
+            );
         }
 
         //- Print the model and its coefficients

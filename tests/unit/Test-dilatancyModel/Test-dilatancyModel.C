@@ -28,6 +28,9 @@ Description
 #include "dilatancyModel.H"
 #include "PailhaPouliquen.H"
 #include "IStringStream.H"
+#include "testMesh.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 
 using namespace Foam;
 using namespace unitTest;
@@ -116,6 +119,90 @@ int main()
             1e-15);
     }
 
+    // --- The grain-scale filter of I (nonlocalLength) ---------------------
+    // 1D: I = 1 for x > x0, 0 below, on 400 cells of 0.05 mm; the filter
+    // I_l - l^2 I_l'' = I with l = 1 mm has, far from the ends (zero
+    // gradient), I_l = exp((x - x0)/l)/2 below x0 and 1 - exp(-(x - x0)/l)/2
+    // above.  Second-order FV: max error (dx/l)^2/8 = 3e-4.
+    {
+        const fileName caseDir("/tmp/gdfUnitTestNonlocal");
+        mkDir(caseDir/"system");
+        const auto header = [](const word& object)
+        {
+            return "FoamFile { version 2.0; format ascii; class dictionary;"
+                " object " + object + "; }\n";
+        };
+        OFstream(caseDir/"system"/"fvSchemes")()
+            << header("fvSchemes").c_str()
+            << "ddtSchemes { default steadyState; }\n"
+            << "gradSchemes { default Gauss linear; }\n"
+            << "divSchemes { default none; }\n"
+            << "laplacianSchemes { default Gauss linear corrected; }\n"
+            << "interpolationSchemes { default linear; }\n"
+            << "snGradSchemes { default corrected; }\n";
+        OFstream(caseDir/"system"/"fvSolution")()
+            << header("fvSolution").c_str()
+            << "solvers { Inonlocal { solver PCG; preconditioner DIC;"
+            << " tolerance 1e-12; relTol 0; } }\n";
+        autoPtr<Time> runTimePtr(testTime("gdfUnitTestNonlocal"));
+        const label n = 400;
+        const scalar L = 0.02, x0 = 0.01, l = 1e-3;
+        autoPtr<fvMesh> meshPtr
+        (
+            boxMesh(runTimePtr(), n, 1, 1, vector(L, 1e-3, 1e-3),
+                IOobject::READ_IF_PRESENT)
+        );
+        const fvMesh& mesh = meshPtr();
+        volScalarField I
+        (
+            IOobject("I", runTimePtr().timeName(), mesh),
+            mesh,
+            dimensionedScalar(dimless, Zero)
+        );
+        forAll(I, celli)
+        {
+            I[celli] = mesh.C()[celli].x() > x0 ? 1 : 0;
+        }
+
+        autoPtr<dilatancyModel> local
+        (
+            dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { b 0.7; phiMin 0.3; }"), phib)
+        );
+        close("ISaturation = (phib/phiMin - 1)/b", local->ISaturation(),
+            (0.6/0.3 - 1)/0.7, 1e-14);
+        close("nonlocalLength defaults to 0", local->nonlocalLength(), 0, 0);
+        close("l = 0: the rate law's I is I itself",
+            max(mag(local->rateLawI(I)().primitiveField()
+              - I.primitiveField())), 0, 0);
+
+        autoPtr<dilatancyModel> nl
+        (
+            dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { b 0.7; phiMin 0.3;"
+                " nonlocalLength 1e-3; }"), phib)
+        );
+        const volScalarField Il(nl->rateLawI(I));
+        scalar err = 0;
+        forAll(Il, celli)
+        {
+            const scalar x = mesh.C()[celli].x();
+            const scalar exact =
+                x < x0 ? 0.5*Foam::exp((x - x0)/l) : 1 - 0.5*Foam::exp(-(x - x0)/l);
+            err = max(err, mag(Il[celli] - exact));
+        }
+        close("filtered step against exp((x - x0)/l)/2 (max error)", err, 0,
+            1e-3);
+
+        // I = GREAT (p = 0) is clipped at ISaturation before the filter
+        I.primitiveFieldRef() = GREAT;
+        const volScalarField Ig(nl->rateLawI(I));
+        close("I = GREAT: the filtered I is ISaturation",
+            max(Ig.primitiveField()), nl->ISaturation(), 1e-9);
+        close("  and so is its minimum", min(Ig.primitiveField()),
+            nl->ISaturation(), 1e-9);
+    }
+
     // --- Bad input -----------------------------------------------------------
     expectFatal("unknown model lists the valid ones",
         [&](){ dilatancyModel::New(granularDict("dilatancyModel Roux;"), phib); },
@@ -136,6 +223,11 @@ int main()
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { dilatationRelaxationTime -1; }"), phib); },
         {"'dilatationRelaxationTime'"});
+
+    expectFatal("negative nonlocalLength names it",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { nonlocalLength -1e-3; }"), phib); },
+        {"'nonlocalLength'"});
 
     expectFatal("misspelt coefficient names the nearest valid one",
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"

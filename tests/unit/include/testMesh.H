@@ -37,24 +37,31 @@ Description
 namespace unitTest
 {
 
-//- Time for in-memory meshes (nothing is read)
-inline Foam::autoPtr<Foam::Time> testTime()
+//- Time for in-memory meshes (nothing is read) of the case
+//  /tmp/<caseName>
+inline Foam::autoPtr<Foam::Time> testTime
+(
+    const Foam::fileName& caseName = "gdfUnitTest"
+)
 {
     return Foam::autoPtr<Foam::Time>
     (
-        new Foam::Time(Foam::fileName("/tmp"), Foam::fileName("gdfUnitTest"),
+        new Foam::Time(Foam::fileName("/tmp"), caseName,
             "system", "constant", false, false)
     );
 }
 
-//- Box [0, L.x] x [0, L.y] x [0, L.z] of nx x ny x nz hexahedra
+//- Box [0, L.x] x [0, L.y] x [0, L.z] of nx x ny x nz hexahedra; with
+//  schemesRead READ_IF_PRESENT its fvSchemes and fvSolution are read from
+//  the case's system directory
 inline Foam::autoPtr<Foam::fvMesh> boxMesh
 (
     const Foam::Time& runTime,
     const Foam::label nx,
     const Foam::label ny,
     const Foam::label nz,
-    const Foam::vector& L
+    const Foam::vector& L,
+    const Foam::IOobject::readOption schemesRead = Foam::IOobject::NO_READ
 )
 {
     using namespace Foam;
@@ -139,8 +146,10 @@ inline Foam::autoPtr<Foam::fvMesh> boxMesh
     (
         new fvMesh
         (
+            // READ_IF_PRESENT: system/fvSchemes and fvSolution of the
+            // test case (for tests that assemble and solve matrices)
             IOobject(fvMesh::defaultRegion, runTime.timeName(), runTime,
-                IOobject::NO_READ, IOobject::NO_WRITE),
+                schemesRead, IOobject::NO_WRITE),
             pointField(pm.points()),
             faceList(pm.faces()),
             labelList(pm.faceOwner()),
