@@ -240,14 +240,14 @@ def eq1(D):
 def richardson(hs, qs):
     """Observed order p of q(h) = q0 + c h^p through three (h, q), h
     descending, and the extrapolated q0; None where the steps are not
-    monotone (or p is outside 0.2-4)"""
+    monotone (or p is outside 0.5-4: not in the asymptotic range)"""
     (h1, h2, h3), (q1, q2, q3) = hs, qs
     d12, d23 = q1 - q2, q2 - q3
     if d12 == 0 or d23 == 0 or d12*d23 < 0:
         return None, None
     r = d12/d23
     f = lambda p: (h1**p - h2**p)/(h2**p - h3**p) - r
-    lo, hi = 0.2, 4.0
+    lo, hi = 0.5, 4.0
     if f(lo)*f(hi) > 0:
         return None, None
     for _ in range(60):
@@ -279,7 +279,7 @@ MESH_SERIES = [
 out.append("\n## Mesh convergence: observed order and Richardson extrapolation\n")
 out.append("Q against Eq. (1) (open top) or Eq. (23) on three meshes; p is the observed "
            "order of Q = Q0 + c dx^p through the three points and Q0 the extrapolated "
-           "(dx -> 0) value; '-' where the steps are not monotone. For the axi meshes "
+           "(dx -> 0) value; '-' where the steps are not monotone or do not shrink (p < 0.5). For the axi meshes "
            "(ratio 2) p = log2(step 2->1 / step 1->0.5).\n")
 out.append("| series | Q [g/s] on the three meshes | against the model | observed order p | extrapolated Q [g/s] | against the model |")
 out.append("|---|---|---|---|---|---|")

@@ -25,6 +25,10 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            constants for smooth spheres (ErgunCoeffs A 180, B 1.8)
   nl     : row 1 at 12 L/min on the axi dx 2 / 1 / 0.5 mm meshes with the
            I of the rate law filtered over l = 0.5, 1, 2 mm (nonlocalLength)
+  nlcal  : l = 2 mm: the open top at b 0.7, 1, 1.4 (the calibration of b)
+  nlmesh : l = 2 mm, b 1.1: open top, 12 and 24 L/min on the three axi meshes
+  gap    : rows 4 and 5 without air with 4 and 5 cells across the 3.5 mm
+           gap (refine 1 and 0.7 mm; the tutorials have 3), b 0.7 and none
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
   meshnone : the same three axi meshes without dilatancy, today's numerics
   open   : rows 2-5 and row 1 in 3D with the top open and no air, b 0.7
@@ -253,6 +257,16 @@ if "nlmesh" in want:
             jobs.append(dict(name=f"nl2b{bn:g}-row1-{tag}-dx{dx}", row="row1", qlpm=q,
                              top_bc=tb, coeffs=dict(b=bn, nonlocalLength=2e-3),
                              perm=MACDONALD, endTime=0.3, args=("-dx", str(dx))))
+if "gap" in want:
+    # the thin boxes without air: cells across the 3.5 mm gap (and the slot)
+    # 3 (the tutorials' refine 1.5 mm: open-row4/5-*), 4 (refine 1) and 5
+    # (refine 0.7), dx 3 mm elsewhere; dilatant and none
+    for r in ("row4", "row5"):
+        for rf in (1.0, 0.7):
+            for dil in (True, False):
+                jobs.append(dict(name=f"gap{rf}-open-{r}-{'b0.7' if dil else 'none'}", row=r,
+                                 qlpm=0, top_bc="open", dil=dil, coeffs=dict(b=0.7),
+                                 endTime=0.4, args=("-refine", str(rf))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):
