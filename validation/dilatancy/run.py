@@ -27,6 +27,10 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            I of the rate law filtered over l = 0.5, 1, 2 mm (nonlocalLength)
   nlcal  : l = 2 mm: the open top at b 0.7, 1, 1.4 (the calibration of b)
   nlmesh : l = 2 mm, b 1.1: open top, 12 and 24 L/min on the three axi meshes
+  ksens  : K = 1, 2, 16 at b 0.7: open top, 12 and 24 L/min (axi dx 1 mm)
+  kmesh  : K = 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes
+  kcal   : b recalibrated on the open top for K = 1 and 2
+  kpred  : 12 and 24 L/min for K:b pairs (KB="1:1.2,2:0.9")
   gap    : rows 4 and 5 without air with 4 and 5 cells across the 3.5 mm
            gap (refine 1 and 0.7 mm; the tutorials have 3), b 0.7 and none
   mesh   : row 1 at 12 L/min, b 0.7, axi dx 2 and 0.5 mm (default 1)
@@ -267,6 +271,36 @@ if "gap" in want:
                 jobs.append(dict(name=f"gap{rf}-open-{r}-{'b0.7' if dil else 'none'}", row=r,
                                  qlpm=0, top_bc="open", dil=dil, coeffs=dict(b=0.7),
                                  endTime=0.4, args=("-refine", str(rf))))
+if "ksens" in want:
+    # the dilatancy constant K (Pailha and Pouliquen's 4.09; "of order 1-5")
+    # at b 0.7 with Macdonald's constants: open top, 12 and 24 L/min, axi
+    # dx 1 mm (K 4 is mac-row1-*)
+    for K in (1, 2, 16):
+        for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
+            jobs.append(dict(name=f"ksens-K{K}-row1-{tag}", row="row1", qlpm=q, top_bc=tb,
+                             coeffs=dict(K=K, b=0.7), perm=MACDONALD, endTime=0.3))
+if "kcal" in want:
+    # b recalibrated on the open top for K 1 and 2 (b 0.7: ksens-K*-row1-open)
+    for K, bs in ((1, (1.0, 1.4)), (2, (0.85, 1.0))):
+        for b in bs:
+            jobs.append(dict(name=f"kcal-K{K}-b{b}-row1-open", row="row1", qlpm=0,
+                             top_bc="open", coeffs=dict(K=K, b=b), perm=MACDONALD,
+                             endTime=0.3))
+if "kpred" in want:
+    # 12 and 24 L/min with K and its recalibrated b (KB="K:b,K:b")
+    for kb in os.environ.get("KB", "").split(","):
+        if kb:
+            K, b = kb.split(":")
+            for tag, q in (("q12", 12), ("q24", 24)):
+                jobs.append(dict(name=f"kpred-K{K}-b{b}-row1-{tag}", row="row1", qlpm=q,
+                                 coeffs=dict(K=float(K), b=float(b)), perm=MACDONALD,
+                                 endTime=0.3))
+if "kmesh" in want:
+    # K 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes (dx 1: ksens-K1-row1-q12)
+    for dx in (2, 0.5):
+        jobs.append(dict(name=f"kmesh-K1-row1-q12-dx{dx}", row="row1", qlpm=12,
+                         coeffs=dict(K=1, b=0.7), perm=MACDONALD, endTime=0.3,
+                         args=("-dx", str(dx))))
 if "mesh" in want:
     # the dilatant row 1 (12 L/min, b = 0.7) on the axi mesh at dx 2 and 0.5 mm
     for dx in (2, 0.5):
