@@ -29,6 +29,8 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   nlmesh : l = 2 mm, b 1.1: open top, 12 and 24 L/min on the three axi meshes
   ksens  : K = 1, 2, 16 at b 0.7: open top, 12 and 24 L/min (axi dx 1 mm)
   kmesh  : K = 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes
+  bulkperm: the gas sees the bulk packing (localPermeability no): row 1
+           open top, 6, 12, 24 L/min, and 12 L/min on dx 2 and 0.5 mm
   kcal   : b recalibrated on the open top for K = 1 and 2
   kpred  : 12 and 24 L/min for K:b pairs (KB="1:1.2,2:0.9")
   gap    : rows 4 and 5 without air with 4 and 5 cells across the 3.5 mm
@@ -279,6 +281,17 @@ if "ksens" in want:
         for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
             jobs.append(dict(name=f"ksens-K{K}-row1-{tag}", row="row1", qlpm=q, top_bc=tb,
                              coeffs=dict(K=K, b=0.7), perm=MACDONALD, endTime=0.3))
+if "bulkperm" in want:
+    # diagnosis: the gas sees the bulk packing (localPermeability no) while
+    # the grains dilate as before (b 0.7): open top, 6, 12, 24 L/min on dx 1,
+    # 12 L/min on dx 2 and 0.5 mm
+    for tag, q, tb, dx in (("open", 0, "open", 1), ("q6", 6, "inject", 1),
+                           ("q12", 12, "inject", 1), ("q24", 24, "inject", 1),
+                           ("q12", 12, "inject", 2), ("q12", 12, "inject", 0.5)):
+        jobs.append(dict(name=f"bulkperm-row1-{tag}" + ("" if dx == 1 else f"-dx{dx}"),
+                         row="row1", qlpm=q, top_bc=tb,
+                         coeffs=dict(b=0.7, localPermeability="no"), perm=MACDONALD,
+                         endTime=0.3, args=("-dx", str(dx))))
 if "kcal" in want:
     # b recalibrated on the open top for K 1 and 2 (b 0.7: ksens-K*-row1-open)
     for K, bs in ((1, (1.0, 1.4)), (2, (0.85, 1.0))):

@@ -21,7 +21,7 @@ if (gasCoupled)
         {
             const scalar G = mag(gradPf[celli]);
             scalar aCell = aBed, bCell = bBed;
-            if (dilatant)
+            if (dilatant && dilatancy->localPermeability())
             {
                 const scalar phiC = packingPtr()[celli];
                 aCell = drag->a(phiC);

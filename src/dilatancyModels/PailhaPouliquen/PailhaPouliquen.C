@@ -123,6 +123,11 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
         << "    K " << K_ << ", b " << b_ << ", phiMin " << phiMin_
         << ", phiMax " << phiMax_ << ", tanPsiMax " << tanPsiMax_
         << ", phib " << phib_ << nl;
+    if (!localPermeability_)
+    {
+        os  << "    permeability of the bulk packing phib (localPermeability no)"
+            << nl;
+    }
     if (nonlocalLength_ > 0)
     {
         os  << "    I of the rate law filtered over nonlocalLength "

@@ -70,6 +70,7 @@ Usage
         dilatationRelaxationTime | lag of the imposed dilation [s] (numerical: 1 ms leaves Q_i oscillating step to step in most silos, 3 ms does not; validation/dilatancy) | no | 3e-3
         nonlocalLength | length l [m] of the Helmholtz filter I_l - l^2 lap(I_l) = min(I, I_sat) whose I_l the rate law uses (0: the local I); needs the solver Inonlocal in system/fvSolution | no | 0
         poreGasSource | the dilation is the source of the pore-pressure equation (no: only to study its effect) | no | yes
+        localPermeability | the Ergun permeability is that of the local packing (no: of phib; only to study its effect) | no | yes
     \endtable
 
     With nonlocalLength > 0 the dilation near the orifice rim, where the

@@ -45,6 +45,7 @@ Foam::dilatancyModel::dilatancyModel
     phib_(phib),
     relaxationTime_(0),
     poreGasSource_(true),
+    localPermeability_(true),
     nonlocalLength_(0)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
@@ -58,6 +59,8 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
+    localPermeability_ =
+        coeffs_.getOrDefault<bool>("localPermeability", true);
     nonlocalLength_ = checkedEntries::getOrDefault(coeffs_,
         "nonlocalLength", dimLength, 0,
         checkedEntries::nonNegative()).value();

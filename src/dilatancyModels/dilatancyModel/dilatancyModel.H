@@ -109,6 +109,9 @@ protected:
         //- Is the dilation the source of the pore-pressure equation?
         bool poreGasSource_;
 
+        //- Does the gas see the local packing (kappa(phi)) or the bulk one?
+        bool localPermeability_;
+
         //- Length of the grain-scale (Helmholtz) filter of the inertial
         //  number of the rate law [m]; 0: local (no filter)
         scalar nonlocalLength_;
@@ -181,6 +184,11 @@ public:
             //- Does the dilation draw gas in (div(K grad p_f) = div(u_p))?
             //  (poreGasSource, default yes; no only to study its effect)
             bool poreGasSource() const { return poreGasSource_; }
+
+            //- Is the bed's permeability that of the local packing phi
+            //  (localPermeability, default yes; no: of the bulk packing
+            //  phib, only to study what the dilation does to the gas)
+            bool localPermeability() const { return localPermeability_; }
 
             //- Length of the filter of I in the rate law (nonlocalLength,
             //  default 0 m: the local I)
@@ -269,7 +277,10 @@ public:
         {
             return wordList
             (
-                {"dilatationRelaxationTime", "poreGasSource", "nonlocalLength"}
+                {
+                    "dilatationRelaxationTime", "poreGasSource",
+                    "localPermeability", "nonlocalLength"
+                }
             );
         }
 

@@ -172,6 +172,12 @@ int main()
         close("ISaturation = (phib/phiMin - 1)/b", local->ISaturation(),
             (0.6/0.3 - 1)/0.7, 1e-14);
         close("nonlocalLength defaults to 0", local->nonlocalLength(), 0, 0);
+        check("localPermeability defaults to yes", local->localPermeability(),
+            "no");
+        check("localPermeability no is read",
+            !dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { localPermeability no; }"), phib)
+                ->localPermeability(), "yes");
         close("l = 0: the rate law's I is I itself",
             max(mag(local->rateLawI(I)().primitiveField()
               - I.primitiveField())), 0, 0);
