@@ -287,7 +287,11 @@ MESH_SERIES = [
      ("kmesh-K1-row1-q12-dx2", "ksens-K1-row1-q12", "kmesh-K1-row1-q12-dx0.5")),
     ("3D, 12 L/min (b 0.7; dx 6/4/3 mm)", (6, 4, 3),
      ("macmesh3D-row1-q12-dx6", "mac3D-row1-q12", "macmesh3D-row1-q12-dx3")),
-] + [(f"axi, 12 L/min, I filtered over l = {l} mm (b 0.7)", (2, 1, 0.5),
+] + [(f"{r}, 12 L/min (b 0.7; dx {a:g}/{b:g}/{c:g} mm)", (a, b, c),
+       (f"rowmesh-{r}-q12-dx{a:g}", f"mac-{r}-q12", f"rowmesh-{r}-q12-dx{c:g}"))
+      for r, (a, b, c) in (("row2", (6, 4, 3)), ("row3", (6, 4, 3)),
+                           ("row4", (4.5, 3, 2)), ("row5", (4.5, 3, 2)))] \
+  + [(f"axi, 12 L/min, I filtered over l = {l} mm (b 0.7)", (2, 1, 0.5),
       tuple(f"nl{l}-row1-q12-dx{h}" for h in (2, 1, 0.5))) for l in ("0.5", "1", "2")] \
   + [(f"axi, {lab}, l = 2 mm, b {NL_B}", (2, 1, 0.5),
       tuple(f"nl2b{NL_B}-row1-{tag}-dx{h}" for h in (2, 1, 0.5)))

@@ -29,6 +29,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   nlmesh : l = 2 mm, b 1.1: open top, 12 and 24 L/min on the three axi meshes
   ksens  : K = 1, 2, 16 at b 0.7: open top, 12 and 24 L/min (axi dx 1 mm)
   kmesh  : K = 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes
+  rowmesh: rows 2-5 at 12 L/min on a finer and a coarser mesh
   bulkperm: the gas sees the bulk packing (localPermeability no): row 1
            open top, 6, 12, 24 L/min, and 12 L/min on dx 2 and 0.5 mm
   kcal   : b recalibrated on the open top for K = 1 and 2
@@ -281,6 +282,16 @@ if "ksens" in want:
         for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
             jobs.append(dict(name=f"ksens-K{K}-row1-{tag}", row="row1", qlpm=q, top_bc=tb,
                              coeffs=dict(K=K, b=0.7), perm=MACDONALD, endTime=0.3))
+if "rowmesh" in want:
+    # rows 2-5 at 12 L/min on a finer and a coarser mesh than their tutorials'
+    # (cylinders dx/refine 4/2 -> 3/1.5 and 6/3 mm, boxes 3/1.5 -> 2/1 and
+    # 4.5/2.25 mm); the default meshes are mac-row*-q12
+    for r, levels in (("row2", (3, 6)), ("row3", (3, 6)), ("row4", (2, 4.5)),
+                      ("row5", (2, 4.5))):
+        for dx in levels:
+            jobs.append(dict(name=f"rowmesh-{r}-q12-dx{dx:g}", row=r, qlpm=12,
+                             coeffs=dict(b=0.7), perm=MACDONALD, endTime=0.3,
+                             args=("-dx", str(dx), "-refine", str(dx/2))))
 if "bulkperm" in want:
     # diagnosis: the gas sees the bulk packing (localPermeability no) while
     # the grains dilate as before (b 0.7): open top, 6, 12, 24 L/min on dx 1,

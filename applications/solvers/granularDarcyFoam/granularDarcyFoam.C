@@ -147,24 +147,39 @@ int main(int argc, char *argv[])
 
         while (pimple.loop())
         {
+            // Profiling scopes of the steps (system/controlDict profiling
+            // { active true; }: time/uniform/profiling)
             if (pimple.firstIter())
             {
+                addProfiling(profAlpha, "granularDarcyFoam::alphaEqn");
                 #include "alphaEqnSubCycle.H"
+                endProfiling(profAlpha);
+                addProfiling(profDil, "granularDarcyFoam::dilatation");
                 #include "dilatation.H"
+                endProfiling(profDil);
+                addProfiling(profPf, "granularDarcyFoam::pfEqn");
                 #include "pfEqn.H"
+                endProfiling(profPf);
             }
 
+            addProfiling(profEta, "granularDarcyFoam::granularViscosity");
             #include "granularViscosity.H"
+            endProfiling(profEta);
+            addProfiling(profU, "granularDarcyFoam::UEqn");
             #include "UEqn.H"
+            endProfiling(profU);
 
             while (pimple.correct())
             {
+                addProfiling(profP, "granularDarcyFoam::pEqn");
                 #include "pEqn.H"
             }
         }
 
+        addProfiling(profDiag, "granularDarcyFoam::diagnostics");
         #include "granularDiagnostics.H"
         #include "gasDiagnostics.H"
+        endProfiling(profDiag);
 
         runTime.write();
 
