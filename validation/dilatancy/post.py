@@ -6,6 +6,7 @@ README tables (tables.md), Q_vs_Qair.png (row 1, Fig. 2c/7a), pf_axis.png
     validation/dilatancy/post.py
 """
 import csv, glob, os, subprocess
+from gdf.convergence import richardson   # etc/bashrc puts python/ on PYTHONPATH
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
@@ -249,27 +250,6 @@ def eq1(D):
 
 
 # Mesh convergence: observed order and Richardson extrapolation over three meshes
-def richardson(hs, qs):
-    """Observed order p of q(h) = q0 + c h^p through three (h, q), h
-    descending, and the extrapolated q0; None where the steps are not
-    monotone (or p is outside 0.5-4: not in the asymptotic range)"""
-    (h1, h2, h3), (q1, q2, q3) = hs, qs
-    d12, d23 = q1 - q2, q2 - q3
-    if d12 == 0 or d23 == 0 or d12*d23 < 0:
-        return None, None
-    r = d12/d23
-    f = lambda p: (h1**p - h2**p)/(h2**p - h3**p) - r
-    lo, hi = 0.5, 4.0
-    if f(lo)*f(hi) > 0:
-        return None, None
-    for _ in range(60):
-        mid = 0.5*(lo + hi)
-        lo, hi = (mid, hi) if f(lo)*f(mid) > 0 else (lo, mid)
-    pp = 0.5*(lo + hi)
-    c = d23/(h2**pp - h3**pp)
-    return pp, q3 - c*h3**pp
-
-
 MESH_SERIES = [
     ("axi, 12 L/min (b 0.7)", (2, 1, 0.5),
      ("macmesh-row1-q12-dx2", "mac-row1-q12", "macmesh-row1-q12-dx0.5")),
@@ -298,21 +278,24 @@ MESH_SERIES = [
      for tag, lab in (("open", "open top"), ("q12", "12 L/min"), ("q24", "24 L/min"))]
 out.append("\n## Mesh convergence: observed order and Richardson extrapolation\n")
 out.append("Q against Eq. (1) (open top) or Eq. (23) on three meshes; p is the observed "
-           "order of Q = Q0 + c dx^p through the three points and Q0 the extrapolated "
-           "(dx -> 0) value; '-' where the steps are not monotone or do not shrink (p < 0.5). For the axi meshes "
-           "(ratio 2) p = log2(step 2->1 / step 1->0.5).\n")
-out.append("| series | Q [g/s] on the three meshes | against the model | observed order p | extrapolated Q [g/s] | against the model |")
-out.append("|---|---|---|---|---|---|")
+           "order of Q = Q0 + c dx^p through the three points, Q0 the extrapolated "
+           "(dx -> 0) value and GCI the fine mesh's grid convergence index (Celik et al. "
+           "2008; gdf.convergence); '-' where the steps are not monotone or do not shrink "
+           "as an order of at least 0.5 would. For the axi meshes (ratio 2) "
+           "p = log2(step 2->1 / step 1->0.5).\n")
+out.append("| series | Q [g/s] on the three meshes | against the model | observed order p | extrapolated Q [g/s] | against the model | GCI of the finest |")
+out.append("|---|---|---|---|---|---|---|")
 for lab, hs, names in MESH_SERIES:
     rs = [byname.get(n) for n in names]
     if not all(r and r.get("Q") and r.get("rc") == "0" for r in rs):
         continue
     qs = [1e3*float(r["Q"]) for r in rs]
     m = 1e3*float(rs[0]["Q0Model"] if rs[0]["top"] == "open" else rs[0]["QModel"])
-    pp, q0 = richardson(hs, qs)
+    rr = richardson(hs, qs)
     out.append(f"| {lab} | {' / '.join(f'{q:.2f}' for q in qs)} | "
                f"{' / '.join(f'{pct(q, m):+.1f}' for q in qs)} % | "
-               + (f"{pp:.2f} | {q0:.2f} | {pct(q0, m):+.1f} % |" if pp else "- | | |"))
+               + (f"{rr['p']:.2f} | {rr['fExt']:.2f} | {pct(rr['fExt'], m):+.1f} % | "
+                  f"{100*rr['gciFine']:.1f} % |" if not rr["note"] else "- | | | |"))
 
 out.append("\n## Beverloo, open top: Q against D (row 1 silo L 60 mm, d 538 um, axi dx 1 mm)\n")
 out.append("Eq. (1): Q0 = C0 phib rho_p (1 - alpha_D exp(-beta D/d)) pi D^2/4 sqrt(g D), "
