@@ -267,6 +267,8 @@ MESH_SERIES = [
      ("kmesh-K1-row1-q12-dx2", "ksens-K1-row1-q12", "kmesh-K1-row1-q12-dx0.5")),
     ("3D, 12 L/min (b 0.7; dx 6/4/3 mm)", (6, 4, 3),
      ("macmesh3D-row1-q12-dx6", "mac3D-row1-q12", "macmesh3D-row1-q12-dx3")),
+    ("3D, 12 L/min (b 0.7; dx 4/3/2 mm)", (4, 3, 2),
+     ("mac3D-row1-q12", "macmesh3D-row1-q12-dx3", "macmesh3D-row1-q12-dx2")),
 ] + [(f"{r}, 12 L/min (b 0.7; dx {a:g}/{b:g}/{c:g} mm)", (a, b, c),
        (f"rowmesh-{r}-q12-dx{a:g}", f"mac-{r}-q12", f"rowmesh-{r}-q12-dx{c:g}"))
       for r, (a, b, c) in (("row2", (6, 4, 3)), ("row3", (6, 4, 3)),

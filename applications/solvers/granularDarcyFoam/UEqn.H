@@ -36,7 +36,7 @@ if (projection || pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        faceReconstruct
         (
             (
               - ghf*fvc::snGrad(rho)

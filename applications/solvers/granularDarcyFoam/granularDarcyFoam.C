@@ -125,6 +125,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
+    #include "faceReconstruct.H"
     #include "checkStartup.H"
     #include "initContinuityErrs.H"
     #include "gasStartup.H"

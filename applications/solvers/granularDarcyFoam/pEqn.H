@@ -25,7 +25,7 @@
     if (projection)
     {
         // U* without the pressure and body forces it was predicted with
-        HbyA = U - rAU*fvc::reconstruct
+        HbyA = U - rAU*faceReconstruct
         (
             forcef - fvc::snGrad(p_rgh)*mesh.magSf()
         );
@@ -71,7 +71,7 @@
 
             p_rgh.relax();
 
-            U = HbyA + rAU*fvc::reconstruct((phig - p_rghEqn.flux())/rAUf);
+            U = HbyA + rAU*faceReconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }
