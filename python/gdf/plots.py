@@ -39,3 +39,17 @@ def plot_qi(case, png):
     fig.savefig(png, dpi=120)
     print("plotQi: wrote %s" % png)
     return 0
+
+
+def finish_q_plot(fig, ax, xlabel, title, png):
+    """The common end of the Q plots of bin/siloSweep and bin/siloMeshStudy:
+    labels, grid, legend, title; writes png (120 dpi) and says so."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("Q [g/s]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    print("wrote", png)
+
