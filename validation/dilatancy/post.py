@@ -120,6 +120,8 @@ for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
                    ("kmesh-K1-row1-q12-dx0.5", "Macdonald, K 1, axi dx 0.5 mm"),
                    ("kpred-K1-b1.4-row1-q12", "Macdonald, K 1, b 1.4, axi dx 1 mm"),
                    ("bulkperm-row1-q12", "Macdonald at phib (localPermeability no), axi dx 1 mm"),
+                   ("npred-n2-b1.4-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^2), b 1.4, axi dx 1 mm"),
+                   ("npred-n3-b1.8-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^3), b 1.8, axi dx 1 mm"),
                    ("kpred-K2-b0.93-row1-q12", "Macdonald, K 2, b 0.93, axi dx 1 mm"),
                    ("nl2b1.1-row1-q12-dx1", "Macdonald, l 2 mm, b 1.1, axi dx 1 mm")):
     s = axis_slopes(os.path.join(runs, name))
@@ -130,7 +132,7 @@ for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
                f"{s['intercept']:.0f} | {pct(s['intercept'], INTERCEPT_REF):+.1f} % | "
                f"{two:.0f} | {pct(two, NEAR_REF):+.1f} % | "
                f"{s['near']:.0f} | {pct(s['near'], NEAR_REF):+.1f} % |")
-    if name.startswith(("ksens-", "kmesh-", "kpred-", "bulkperm-", "nl")):
+    if name.startswith(("ksens-", "kmesh-", "kpred-", "bulkperm-", "npred-", "nl")):
         continue
     m = s["z"] < s["zs"]
     plt.plot(1e3*s["z"][m], s["pf"][m], label=f"{name} (t {s['t']:g} s)")
@@ -263,6 +265,8 @@ MESH_SERIES = [
      tuple(f"meshnone-row1-q12-dx{h}" for h in (2, 1, 0.5))),
     ("axi, 12 L/min, gas at the bulk packing (localPermeability no)", (2, 1, 0.5),
      ("bulkperm-row1-q12-dx2", "bulkperm-row1-q12", "bulkperm-row1-q12-dx0.5")),
+    ("axi, 12 L/min, phi_eq = phib/(1 + (b I)^2), b 1.4", (2, 1, 0.5),
+     ("npred-n2-b1.4-row1-q12-dx2", "npred-n2-b1.4-row1-q12", "npred-n2-b1.4-row1-q12-dx0.5")),
     ("axi, 12 L/min, K 1 (b 0.7)", (2, 1, 0.5),
      ("kmesh-K1-row1-q12-dx2", "ksens-K1-row1-q12", "kmesh-K1-row1-q12-dx0.5")),
     ("3D, 12 L/min (b 0.7; dx 6/4/3 mm)", (6, 4, 3),

@@ -33,6 +33,9 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   rowmesh: rows 2-5 at 12 L/min on a finer and a coarser mesh
   bulkperm: the gas sees the bulk packing (localPermeability no): row 1
            open top, 6, 12, 24 L/min, and 12 L/min on dx 2 and 0.5 mm
+  ncal   : phi_eq = phib/(1 + (b I)^2) (n 2): the open top at b 1, 1.4, 1.5, 2
+  n3     : n 3: the open top at b 1.2, 1.5, 1.8; 12 and 24 L/min at b N3B
+  npred  : n 2 with b NB: 12 and 24 L/min, 12 L/min on dx 2 and 0.5 mm
   kcal   : b recalibrated on the open top for K = 1 and 2
   kpred  : 12 and 24 L/min for K:b pairs (KB="1:1.2,2:0.9")
   gap    : rows 4 and 5 without air with 4 and 5 cells across the 3.5 mm
@@ -308,6 +311,32 @@ if "bulkperm" in want:
         jobs.append(dict(name=f"bulkperm-row1-{tag}" + ("" if dx == 1 else f"-dx{dx}"),
                          row="row1", qlpm=q, top_bc=tb,
                          coeffs=dict(b=0.7, localPermeability="no"), perm=MACDONALD,
+                         endTime=0.3, args=("-dx", str(dx))))
+if "ncal" in want:
+    # phi_eq = phib/(1 + (b I)^2): the dilation confined to high I (near the
+    # exit); b calibrated on the open top
+    for b in (1.0, 1.4, 1.5, 2.0):
+        jobs.append(dict(name=f"ncal-n2-b{b}-row1-open", row="row1", qlpm=0,
+                         top_bc="open", coeffs=dict(b=b, n=2), perm=MACDONALD,
+                         endTime=0.3))
+if "n3" in want:
+    # n 3: the open top at b 1.2 and 1.5 (calibration), then 12 and 24 L/min
+    # at N3B (default 1.8)
+    for b in (1.2, 1.5, 1.8):
+        jobs.append(dict(name=f"ncal-n3-b{b}-row1-open", row="row1", qlpm=0,
+                         top_bc="open", coeffs=dict(b=b, n=3), perm=MACDONALD,
+                         endTime=0.3))
+    b3 = float(os.environ.get("N3B", "1.8"))
+    for tag, q in (("q12", 12), ("q24", 24)):
+        jobs.append(dict(name=f"npred-n3-b{b3:g}-row1-{tag}", row="row1", qlpm=q,
+                         coeffs=dict(b=b3, n=3), perm=MACDONALD, endTime=0.3))
+if "npred" in want:
+    # n 2 with its calibrated b (NB, default 1.4): 12 and 24 L/min, and 12
+    # L/min on the axi dx 2 and 0.5 mm meshes
+    bn = float(os.environ.get("NB", "1.4"))
+    for tag, q, dx in (("q12", 12, 1), ("q24", 24, 1), ("q12", 12, 2), ("q12", 12, 0.5)):
+        jobs.append(dict(name=f"npred-n2-b{bn:g}-row1-{tag}" + ("" if dx == 1 else f"-dx{dx}"),
+                         row="row1", qlpm=q, coeffs=dict(b=bn, n=2), perm=MACDONALD,
                          endTime=0.3, args=("-dx", str(dx))))
 if "kcal" in want:
     # b recalibrated on the open top for K 1 and 2 (b 0.7: ksens-K*-row1-open)

@@ -52,6 +52,11 @@ Foam::dilatancyModels::PailhaPouliquen::PailhaPouliquen
         checkedEntries::getOrDefault(coeffs_, "b", dimless, 0.7,
             {0, 100, false, false}).value()
     ),
+    n_
+    (
+        checkedEntries::getOrDefault(coeffs_, "n", dimless, 1,
+            {0.5, 4, false, false}).value()
+    ),
     phiMin_
     (
         checkedEntries::getOrDefault(coeffs_, "phiMin", dimless,
@@ -83,14 +88,15 @@ Foam::scalar Foam::dilatancyModels::PailhaPouliquen::phiEq
 ) const
 {
     // I may be GREAT where p = 0: phib/(1 + b I) -> 0, floored
-    return max(phib_/(1 + b_*max(I, scalar(0))), phiMin_);
+    const scalar bI = b_*max(I, scalar(0));
+    return max(phib_/(1 + (n_ == 1 ? bI : Foam::pow(bI, n_))), phiMin_);
 }
 
 
 Foam::scalar Foam::dilatancyModels::PailhaPouliquen::ISaturation() const
 {
     // phib/(1 + b I) = phiMin
-    return b_ > 0 ? (phib_/phiMin_ - 1)/b_ : GREAT;
+    return b_ > 0 ? Foam::pow(phib_/phiMin_ - 1, 1/n_)/b_ : GREAT;
 }
 
 
@@ -120,7 +126,12 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
 {
     os  << "    dilatancy PailhaPouliquen: tan(psi) = K (phi - phi_eq(I)),"
         << " phi_eq = max(phib/(1 + b I), phiMin)" << nl
-        << "    K " << K_ << ", b " << b_ << ", phiMin " << phiMin_
+        << "    K " << K_ << ", b " << b_;
+    if (n_ != 1)
+    {
+        os  << ", n " << n_ << " (phi_eq = phib/(1 + (b I)^n))";
+    }
+    os  << ", phiMin " << phiMin_
         << ", phiMax " << phiMax_ << ", tanPsiMax " << tanPsiMax_
         << ", phib " << phib_ << nl;
     if (!localPermeability_)

@@ -64,6 +64,7 @@ Usage
         Property  | Description                               | Required | Default
         K         | dilatancy constant, tan(psi) = K (phi - phi_eq) | no | 4
         b         | slope of phi_eq = phib/(1 + b I)          | no       | 0.7
+        n         | exponent: phi_eq = phib/(1 + (b I)^n), in [0.5, 4] (1: the law of SedFoam; other values only to study where the dilation sits) | no | 1
         phiMin    | floor of phi and phi_eq, in (0, phib]     | no       | 0.3
         phiMax    | ceiling of phi, in [phib, 1)              | no       | max(0.64, phib)
         tanPsiMax | clip of the dilatancy angle, (0, 1]       | no       | 0.4
@@ -122,6 +123,9 @@ class PailhaPouliquen
         //- Slope of the equilibrium law
         scalar b_;
 
+        //- Exponent of b I in the equilibrium law (1: SedFoam's)
+        scalar n_;
+
         //- Floor of the packing
         scalar phiMin_;
 
@@ -156,7 +160,7 @@ public:
             wordList names(dilatancyModel::coeffNames());
             names.append
             (
-                wordList({"K", "b", "phiMin", "phiMax", "tanPsiMax"})
+                wordList({"K", "b", "n", "phiMin", "phiMax", "tanPsiMax"})
             );
             return names;
         }
@@ -164,6 +168,7 @@ public:
         virtual scalar phiMax() const { return phiMax_; }
         scalar K() const { return K_; }
         scalar b() const { return b_; }
+        scalar n() const { return n_; }
         scalar tanPsiMax() const { return tanPsiMax_; }
 
         virtual scalar phiEq(const scalar I) const;

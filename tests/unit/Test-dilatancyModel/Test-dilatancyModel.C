@@ -172,6 +172,17 @@ int main()
         close("ISaturation = (phib/phiMin - 1)/b", local->ISaturation(),
             (0.6/0.3 - 1)/0.7, 1e-14);
         close("nonlocalLength defaults to 0", local->nonlocalLength(), 0, 0);
+        autoPtr<dilatancyModel> sq
+        (
+            dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { b 1.5; n 2; phiMin 0.3; }"), phib)
+        );
+        close("n 2: phi_eq(0.4) = phib/(1 + (b I)^2)", sq->phiEq(0.4),
+            0.6/(1 + 0.36), 1e-14);
+        close("n 2: ISaturation = (phib/phiMin - 1)^(1/2)/b",
+            sq->ISaturation(), 1/1.5, 1e-14);
+        close("n 2: phi_eq(ISaturation) = phiMin", sq->phiEq(1/1.5), 0.3,
+            1e-12);
         check("localPermeability defaults to yes", local->localPermeability(),
             "no");
         check("localPermeability no is read",
@@ -230,6 +241,10 @@ int main()
             " PailhaPouliquenCoeffs { dilatationRelaxationTime -1; }"), phib); },
         {"'dilatationRelaxationTime'"});
 
+    expectFatal("n outside [0.5, 4] names 'n' and its range",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { n 5; }"), phib); },
+        {"'n'", "[0.5, 4]"});
     expectFatal("negative nonlocalLength names it",
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { nonlocalLength -1e-3; }"), phib); },
