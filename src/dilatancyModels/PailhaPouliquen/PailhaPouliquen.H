@@ -33,12 +33,14 @@ Description
                    \tan\psi_{max})),
     \f]
     \f[
-        \phi_{eq}(I) = \max\left(\frac{\phi_b}{1 + b I}, \phi_{min}\right),
+        \phi_{eq}(I) = \max\left(\frac{\phi_b}{1 + (b I)^n}, \phi_{min}\right),
     \f]
 
-    with the saturating equilibrium law of SedFoam (Chauchat et al. 2017,
-    Montella et al. 2021, J. Fluid Mech. 925, A13), whose static limit is
-    the bulk packing phib of the silo.  The clip of tan(psi) is SedFoam's.
+    with n = 1 the saturating equilibrium law of SedFoam (Chauchat et al.
+    2017, Montella et al. 2021, J. Fluid Mech. 925, A13), whose static limit
+    is the bulk packing phib of the silo.  n > 1 (not a literature law)
+    confines the dilation to high I, near the exit: validation/dilatancy
+    uses it as a probe of where the dilation sits.  The clip of tan(psi) is SedFoam's.
     The algebraic law phi = phi_eq(I) with mu(I) is ill-posed (Schaeffer
     et al. 2019); the rate form is not (Heyman et al. 2017; Barker et al.
     2017).  At the orifice and at the free surface p -> 0 and I ->
