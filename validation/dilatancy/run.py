@@ -34,6 +34,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   bulkperm: the gas sees the bulk packing (localPermeability no): row 1
            open top, 6, 12, 24 L/min, and 12 L/min on dx 2 and 0.5 mm
   ncal   : phi_eq = phib/(1 + (b I)^2) (n 2): the open top at b 1, 1.4, 1.5, 2
+  nrows  : n 2, b 1.4: rows 2-5, row 1 in 3D, d 190 and 1129 um at 12 L/min
   n3     : n 3: the open top at b 1.2, 1.5, 1.8; 12 and 24 L/min at b N3B
   npred  : n 2 with b NB: 12 and 24 L/min, 12 L/min on dx 2 and 0.5 mm
   kcal   : b recalibrated on the open top for K = 1 and 2
@@ -319,6 +320,15 @@ if "ncal" in want:
         jobs.append(dict(name=f"ncal-n2-b{b}-row1-open", row="row1", qlpm=0,
                          top_bc="open", coeffs=dict(b=b, n=2), perm=MACDONALD,
                          endTime=0.3))
+if "nrows" in want:
+    # n 2, b 1.4 on the other rows and grain sizes at 12 L/min (default
+    # tutorial meshes): does the confined dilation help beyond row 1 axi?
+    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
+        jobs.append(dict(name=f"nrows-n2-b1.4-{r}-q12", row=r, qlpm=12,
+                         coeffs=dict(b=1.4, n=2), perm=MACDONALD, endTime=0.3))
+    for d in (190e-6, 1129e-6):
+        jobs.append(dict(name=f"nrows-n2-b1.4-row1-d{d*1e6:.0f}-q12", row="row1", qlpm=12,
+                         d=d, coeffs=dict(b=1.4, n=2), perm=MACDONALD, endTime=0.3))
 if "n3" in want:
     # n 3: the open top at b 1.2 and 1.5 (calibration), then 12 and 24 L/min
     # at N3B (default 1.8)
