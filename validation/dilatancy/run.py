@@ -29,7 +29,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   nlmesh : l = 2 mm, b 1.1: open top, 12 and 24 L/min on the three axi meshes
   ksens  : K = 1, 2, 16 at b 0.7: open top, 12 and 24 L/min (axi dx 1 mm)
   kmesh  : K = 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes
-  mesh3Dfine: row 1 in 3D at 12 L/min on dx/refine 2/1 mm
+  mesh3Dfine: row 1 in 3D on dx/refine 2/1 mm: open top, 6, 12, 24 L/min
   rowmesh: rows 2-5 at 12 L/min on a finer and a coarser mesh
   bulkperm: the gas sees the bulk packing (localPermeability no): row 1
            open top, 6, 12, 24 L/min, and 12 L/min on dx 2 and 0.5 mm
@@ -288,10 +288,14 @@ if "ksens" in want:
             jobs.append(dict(name=f"ksens-K{K}-row1-{tag}", row="row1", qlpm=q, top_bc=tb,
                              coeffs=dict(K=K, b=0.7), perm=MACDONALD, endTime=0.3))
 if "mesh3Dfine" in want:
-    # row 1 in 3D at 12 L/min one level finer than macmesh's: dx/refine 2/1 mm
-    jobs.append(dict(name="macmesh3D-row1-q12-dx2", row="row1-3D", qlpm=12,
-                     coeffs=dict(b=0.7), perm=MACDONALD, endTime=0.3,
-                     args=("-dx", "2", "-refine", "1")))
+    # row 1 in 3D one level finer than macmesh's: dx/refine 2/1 mm, at 12
+    # L/min, and the open top, 6 and 24 L/min (the sweep's points)
+    for tag, q, tb in (("q12", 12, "inject"), ("open", 0, "open"), ("q6", 6, "inject"),
+                       ("q24", 24, "inject")):
+        jobs.append(dict(name=f"macmesh3D-row1-{tag}-dx2", row="row1-3D", qlpm=q,
+                         top_bc=tb, coeffs=dict(b=0.7), perm=MACDONALD,
+                         endTime=0.4 if q == 0 else 0.3,
+                         args=("-dx", "2", "-refine", "1")))
 if "rowmesh" in want:
     # rows 2-5 at 12 L/min on a finer and a coarser mesh than their tutorials'
     # (cylinders dx/refine 4/2 -> 3/1.5 and 6/3 mm, boxes 3/1.5 -> 2/1 and
