@@ -30,6 +30,8 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   ksens  : K = 1, 2, 16 at b 0.7: open top, 12 and 24 L/min (axi dx 1 mm)
   kmesh  : K = 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes
   mesh3Dfine: row 1 in 3D on dx/refine 2/1 mm: open top, 6, 12, 24 L/min
+  dmesh  : d 190 / 1129 um at 12 L/min on axi dx 2 and 0.5 mm; Beverloo D 15
+           and 20 mm on dx 2 mm
   rowmesh: rows 2-5 at 12 L/min on a finer and a coarser mesh
   bulkperm: the gas sees the bulk packing (localPermeability no): row 1
            open top, 6, 12, 24 L/min, and 12 L/min on dx 2 and 0.5 mm
@@ -296,6 +298,19 @@ if "mesh3Dfine" in want:
                          top_bc=tb, coeffs=dict(b=0.7), perm=MACDONALD,
                          endTime=0.4 if q == 0 else 0.3,
                          args=("-dx", "2", "-refine", "1")))
+if "dmesh" in want:
+    # the grain sizes at 12 L/min and Beverloo's D 15 / 20 mm (open top) on
+    # the axi dx 2 (and for the grain sizes 0.5) mm meshes; dx 1 is
+    # mac-row1-d*-q12 and bev-D*-b0.7
+    for d in (190e-6, 1129e-6):
+        for dx in (2, 0.5):
+            jobs.append(dict(name=f"dmesh-row1-d{d*1e6:.0f}-q12-dx{dx}", row="row1", qlpm=12,
+                             d=d, coeffs=dict(b=0.7), perm=MACDONALD, endTime=0.3,
+                             args=("-dx", str(dx))))
+    for D in (15, 20):
+        jobs.append(dict(name=f"dmesh-bev-D{D}-dx2", row="row1", qlpm=0, top_bc="open",
+                         coeffs=dict(b=0.7), endTime=0.16 if D < 20 else 0.24,
+                         args=("-D", str(D), "-dx", "2")))
 if "rowmesh" in want:
     # rows 2-5 at 12 L/min on a finer and a coarser mesh than their tutorials'
     # (cylinders dx/refine 4/2 -> 3/1.5 and 6/3 mm, boxes 3/1.5 -> 2/1 and
