@@ -11,6 +11,7 @@ instance NAME = "orificeMassFlow".
 """
 import glob
 import os
+import re
 
 import numpy as np
 
@@ -45,6 +46,12 @@ def _file(case, fname, name):
                                             fname)))
         return old[0] if old else None
     return None
+
+
+def solver_cpu(log):
+    """The solver's last ExecutionTime [s] in the log file log (nan if none)."""
+    m = re.findall(r"ExecutionTime = ([0-9.]+) s", open(log).read())
+    return float(m[-1]) if m else float("nan")
 
 
 def has_steady(case, name=NAME):

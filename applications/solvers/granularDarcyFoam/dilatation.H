@@ -11,7 +11,9 @@
 if (dilatant)
 {
     const volScalarField gammaDot(granularViscosityModel::shearRate(U));
-    const volScalarField In(dilatancy->rateLawI(rheology->I(gammaDot, p)));
+    const tmp<volScalarField> tI(rheology->I(gammaDot, p));
+    const tmp<volScalarField> tIn(dilatancy->rateLawI(tI()));
+    const volScalarField& In = tIn();
     const tmp<volScalarField> tS
     (
         dilatancy->dilatationRate

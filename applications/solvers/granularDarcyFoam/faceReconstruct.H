@@ -1,8 +1,9 @@
 // fvc::reconstruct with the mesh's part computed once: for a face field
 // ssf, inv(sum_f SfHat Sf) & sum_f SfHat ssf (fvcReconstruct.C), whose
-// inverse tensor depends on the (static) mesh only.  The same operations
-// in the same order: bit for bit the same as fvc::reconstruct, at about a
-// third of its cost (three calls a step: UEqn.H, pEqn.H twice).
+// inverse tensor depends on the (static) mesh only: computed once here
+// instead of in each of the three calls a step (UEqn.H, pEqn.H twice).
+// The same operations in the same order: bit for bit fvc::reconstruct
+// (validation/timeToAnswer, "Where a step goes").
 const surfaceVectorField reconstructSfHat
 (
     "reconstructSfHat", mesh.Sf()/mesh.magSf()

@@ -95,7 +95,7 @@ Foam::scalar Foam::dilatancyModels::PailhaPouliquen::phiEq
 
 Foam::scalar Foam::dilatancyModels::PailhaPouliquen::ISaturation() const
 {
-    // phib/(1 + b I) = phiMin
+    // phib/(1 + (b I)^n) = phiMin
     return b_ > 0 ? Foam::pow(phib_/phiMin_ - 1, 1/n_)/b_ : GREAT;
 }
 
@@ -125,7 +125,7 @@ Foam::scalar Foam::dilatancyModels::PailhaPouliquen::dTanPsiDphi
 void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
 {
     os  << "    dilatancy PailhaPouliquen: tan(psi) = K (phi - phi_eq(I)),"
-        << " phi_eq = max(phib/(1 + b I), phiMin)" << nl
+        << " phi_eq = max(phib/(1 + (b I)^n), phiMin)" << nl
         << "    K " << K_ << ", b " << b_;
     if (n_ != 1)
     {

@@ -40,7 +40,8 @@ Description
     2017, Montella et al. 2021, J. Fluid Mech. 925, A13), whose static limit
     is the bulk packing phib of the silo.  n > 1 (not a literature law)
     confines the dilation to high I, near the exit: validation/dilatancy
-    uses it as a probe of where the dilation sits.  The clip of tan(psi) is SedFoam's.
+    uses it as a probe of where the dilation sits.  The clip of tan(psi)
+    is SedFoam's.
     The algebraic law phi = phi_eq(I) with mu(I) is ill-posed (Schaeffer
     et al. 2019); the rate form is not (Heyman et al. 2017; Barker et al.
     2017).  At the orifice and at the free surface p -> 0 and I ->
@@ -80,7 +81,7 @@ Usage
     local shear rate and I grow without bound as the mesh is refined, is
     spread over l, as the cooperative length of the nonlocal rheologies
     (a few grain diameters: Kamrin and Koval 2012, Bouzid et al. 2013).
-    I_sat = (phib/phiMin - 1)/b is where phi_eq reaches its floor: the clip
+    I_sat = (phib/phiMin - 1)^(1/n)/b is where phi_eq reaches its floor: the clip
     leaves the local law unchanged and keeps I = GREAT (p = 0) out of the
     filter.
 

@@ -131,7 +131,8 @@ Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::rateLawI
 {
     if (nonlocalLength_ <= 0)
     {
-        return tmp<volScalarField>::New("Ilocal", I);
+        // the local I itself, not a copy
+        return tmp<volScalarField>(I);
     }
 
     // phi_eq is flat beyond ISaturation: clipping there leaves the local

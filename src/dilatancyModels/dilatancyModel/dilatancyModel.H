@@ -253,7 +253,8 @@ public:
             //- Equilibrium packing field phi_eq(I)
             tmp<volScalarField> phiEq(const volScalarField& I) const;
 
-            //- The inertial number the rate law sees: I itself, or with a
+            //- The inertial number the rate law sees: I itself (a reference
+            //  to it, which must outlive the result), or with a
             //  nonlocalLength l > 0 the solution I_l of the Helmholtz
             //  filter I_l - l^2 laplacian(I_l) = min(I, ISaturation())
             //  (zero gradient on the walls and openings; linear solver
