@@ -39,6 +39,14 @@ SETTINGS = {
     "UrelPf": {"U": '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-8; relTol 1e-3; }',
                "pf": 'pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; }\n'
                      '    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; }'},
+    # U with a multigrid inside (relTol 1e-3 as the template): GAMG as the
+    # preconditioner of PBiCGStab, and GAMG whose agglomeration reads the
+    # matrix coefficients (it could see the eta contrast)
+    "UPBiGAMG": {"U": '"U.*" { solver PBiCGStab; preconditioner { preconditioner GAMG; '
+                      'smoother DILU; tolerance 1e-8; relTol 0; } tolerance 1e-8; relTol 1e-3; }'},
+    "UGAMGrel": {"U": '"U.*" { solver GAMG; smoother DILU; tolerance 1e-8; relTol 1e-3; }'},
+    "UGAMGalg": {"U": '"U.*" { solver GAMG; smoother DILU; agglomerator algebraicPair; '
+                      'tolerance 1e-8; relTol 1e-3; }'},
     "Utol6": {"U": '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-6; relTol 0; }'},
     "pfCoarse": {"pf": 'pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; '
                        'directSolveCoarsest yes; }\n    pfFinal { $pf; relTol 0; }'},

@@ -123,6 +123,52 @@ if tuts:
     ax2.legend(fontsize=6.5, loc="lower left")
     lines.append("")
 
+# The Courant study: every tutorial at its defaults with maxCo 0.2 (default),
+# 0.35, 0.5 and 1, against "old" (run.py tut_<tutorial>_co035 ...)
+CO = [("default", "0.2"), ("co035", "0.35"), ("co05", "0.5"), ("co1", "1")]
+ctuts = [k for k in tuts if any(("tut_%s_%s" % (k, c)) in rows for c, _ in CO[1:])]
+if ctuts:
+    lines += ["## The Courant limit of every tutorial", "",
+              "Each tutorial at its defaults with maxCo = maxAlphaCo 0.2 (the default), 0.35, "
+              "0.5 and 1 (siloCase -maxCo), against old (maxCo 0.2, fixed end 0.2 s, the "
+              "solvers before). Per cell: stop time [s] (- = not steady by 0.2 s), steps, "
+              "CPU old / this run, Q - Q_old.", "",
+              "| tutorial | old CPU [s] | " + " | ".join("maxCo " + c for _, c in CO) + " |",
+              "| --- | --- | " + " | ".join("---" for _ in CO) + " |"]
+    cfig, cax = plt.subplots(figsize=(8, 4.8))
+    for i, k in enumerate(ctuts):
+        o = rows["tut_%s_old" % k]
+        Qo, co = f(o, "Q"), f(o, "cpu")
+        cells, xs, ys = [], [], []
+        for c, v in CO:
+            r = rows.get("tut_%s_%s" % (k, c))
+            if r is None:
+                cells.append("")
+                continue
+            Q, cpu = f(r, "Q"), f(r, "cpu")
+            if r.get("rc") not in ("0", "") or Q != Q:
+                cells.append(("stopped by the density guard at %s s" % r["guard"])
+                             if r.get("guard") else "failed (exit %s)" % r.get("rc"))
+                continue
+            st = ("%.3g" % f(r, "stopTime")) if r.get("stopTime") else "-"
+            dq = 100*(Q - Qo)/Qo
+            cells.append(f"{st}, {r['steps']}, {co/cpu:.2f}x, {dq:+.2f} %")
+            xs.append(cpu)
+            ys.append(dq)
+            cax.annotate(v, (cpu, dq), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        cax.semilogx(xs, ys, "o-", color=f"C{i % 10}", lw=0.8, label=k.replace("_", "/"))
+        lines.append(f"| {k.replace('_', '/')} | {co:.1f} | " + " | ".join(cells) + " |")
+    lines.append("")
+    cax.axhspan(-1, 1, color="0.9", zorder=0)
+    cax.axhline(0, color="k", lw=0.5)
+    cax.set_xlabel("solver CPU [s] (labels: maxCo)")
+    cax.set_ylabel("Q - Q old [%]")
+    cax.set_title("Every tutorial: Q against CPU at maxCo 0.2 / 0.35 / 0.5 / 1", fontsize=9)
+    cax.grid(alpha=0.3, which="both")
+    cax.legend(fontsize=7)
+    cfig.tight_layout()
+    cfig.savefig(os.path.join(here, "courant.png"), dpi=120)
+
 ax.axhspan(-1, 1, color="0.9", zorder=0, label="within 1 %")
 ax.axhline(0, color="k", lw=0.5)
 ax.set_xlabel("solver CPU [s] (shared 2-core machine)")

@@ -96,7 +96,7 @@ RUNS = {
 
 KEYS = ["name", "case", "what", "rc", "cells", "steps", "cpu", "wall",
         "endTime", "steadyStop", "stopTime", "stopSpread", "found", "Q",
-        "QHalvesDiff", "QModel", "pfSolves", "pfIters", "picard", "load", "itU"]
+        "QHalvesDiff", "QModel", "pfSolves", "pfIters", "picard", "load", "itU", "guard"]
 
 
 def extra(case):
@@ -135,7 +135,11 @@ def collect(out):
     for n, (src, args, ed, what) in allruns.items():
         case = os.path.join(RUN, n)
         log = os.path.join(case, "log.granularDarcyFoam")
-        if not os.path.exists(log) or "\nEnd\n" not in open(log).read():
+        rcf = os.path.join(case, "rc")
+        if not os.path.exists(log):
+            continue
+        rc = int(open(rcf).read()) if os.path.exists(rcf) else 0
+        if "\nEnd\n" not in open(log).read() and not rc:
             continue
         r = dict(name=n, case=os.path.relpath(src, top), what=what)
         txt = open(log).read()
@@ -152,7 +156,9 @@ def collect(out):
         if os.path.exists(cm):
             mm = re.search(r"cells:\s+(\d+)", open(cm).read())
             r["cells"] = mm.group(1) if mm else ""
-        r["rc"] = 0
+        r["rc"] = rc
+        g = re.search(r"^Stability guard: .* at t = (\S+) s;", txt, flags=re.M)
+        r["guard"] = g.group(1) if g else ""
         lf = os.path.join(case, "load")
         if os.path.exists(lf):
             r["load"] = "-".join(open(lf).read().split()[:2])
@@ -220,6 +226,7 @@ def run_tut(name, tut, extra, ed, what):
     with open(os.path.join(case, "log.granularDarcyFoam"), "w") as f:
         rc = subprocess.run(["granularDarcyFoam", "-case", case], stdout=f,
                             stderr=subprocess.STDOUT).returncode
+    open(os.path.join(case, "rc"), "w").write(f"{rc}\n")
     open(os.path.join(case, "load"), "w").write(
         f"{load:.1f} {os.getloadavg()[0]:.1f} {time.time() - t0:.1f}\n")
     print(name, "exit", rc, flush=True)
@@ -233,6 +240,11 @@ TUTRUNS = {}
 for _t in TUTORIALS:
     TUTRUNS[tut_name(_t, "old")] = (_t, [], OLD_EDITS, "old: maxCo 0.2, PCG pf, FT 1e-6, end 0.2 s")
     TUTRUNS[tut_name(_t, "default")] = (_t, [], [], "default: steadyStop, GAMG pf, FT 1e-4")
+# the Courant study of every tutorial: its defaults with -maxCo 0.35 / 0.5 / 1
+# (maxAlphaCo follows), against "default" (0.2) and "old"
+for _t in TUTORIALS:
+    for _k, _c in (("co035", "0.35"), ("co05", "0.5"), ("co1", "1")):
+        TUTRUNS[tut_name(_t, _k)] = (_t, ["-maxCo", _c], [], "default, maxCo " + _c)
 # the U solve (validation/scaling): today's template U (relTol 0, "pre"),
 # relTol 1e-3 ("urel"), and with pfFinal relTol 1e-3 too ("urelpf")
 U_REL = '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-8; relTol 1e-3; }'

@@ -69,7 +69,8 @@
             << "  min " << gMin(packing.primitiveField())
             << "  solid mass " << rheology->rhoP().value()
               *gSum(grainFractionPtr().primitiveField()*mesh.V().field())
-            << " kg (mesh)" << endl;
+            << " kg (mesh)  grainFraction min "
+            << gMin(grainFractionPtr().primitiveField()) << endl;
     }
     else
     {

@@ -67,7 +67,9 @@ Description
         system/controlDict          | maxCo, maxAlphaCo, maxDeltaT and
                                       the stability guard (stabilityGuard.H):
                                       minDeltaT (default 1e-8 s) and
-                                      maxCoRatio (default 10); a tripped run
+                                      maxCoRatio (default 10), and a
+                                      mixture density below half the gas
+                                      density (densityGuard.H); a tripped run
                                       keeps its state as <time>.unstable
                                       and stops with a fatal error
         system/fvSolution PIMPLE    | pressureCoupling (projection, PISO;
@@ -154,7 +156,12 @@ int main(int argc, char *argv[])
             {
                 addProfiling(profAlpha, "granularDarcyFoam::alphaEqn");
                 #include "alphaEqnSubCycle.H"
+                #include "densityGuard.H"
                 endProfiling(profAlpha);
+                if (!stabilityGuardReason.empty())
+                {
+                    break;
+                }
                 addProfiling(profDil, "granularDarcyFoam::dilatation");
                 #include "dilatation.H"
                 endProfiling(profDil);
@@ -175,6 +182,17 @@ int main(int argc, char *argv[])
                 addProfiling(profP, "granularDarcyFoam::pEqn");
                 #include "pEqn.H"
             }
+        }
+
+        if (!stabilityGuardReason.empty())
+        {
+            // densityGuard.H tripped in this step: keep the state reached
+            runTime.writeAndEnd();
+            Info<< nl << "Stability guard: " << stabilityGuardReason
+                << " at t = " << runTime.timeName() << " s; its state is kept"
+                << " as " << runTime.timeName() << ".unstable and the run"
+                << " stops" << nl << endl;
+            continue;
         }
 
         addProfiling(profDiag, "granularDarcyFoam::diagnostics");
