@@ -42,10 +42,10 @@ SETTINGS = {
     # U with a multigrid inside (relTol 1e-3 as the template): GAMG as the
     # preconditioner of PBiCGStab, and GAMG whose agglomeration reads the
     # matrix coefficients (it could see the eta contrast)
-    "UPBiGAMG": {"U": '"U.*" { solver PBiCGStab; preconditioner { preconditioner GAMG; '
+    "UPBiGAMG": {"pf": None, "U": '"U.*" { solver PBiCGStab; preconditioner { preconditioner GAMG; '
                       'smoother DILU; tolerance 1e-8; relTol 0; } tolerance 1e-8; relTol 1e-3; }'},
-    "UGAMGrel": {"U": '"U.*" { solver GAMG; smoother DILU; tolerance 1e-8; relTol 1e-3; }'},
-    "UGAMGalg": {"U": '"U.*" { solver GAMG; smoother DILU; agglomerator algebraicPair; '
+    "UGAMGrel": {"pf": None, "U": '"U.*" { solver GAMG; smoother DILU; tolerance 1e-8; relTol 1e-3; }'},
+    "UGAMGalg": {"pf": None, "U": '"U.*" { solver GAMG; smoother DILU; agglomerator algebraicPair; '
                       'tolerance 1e-8; relTol 1e-3; }'},
     "Utol6": {"U": '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-6; relTol 0; }'},
     "pfCoarse": {"pf": 'pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; '
@@ -84,7 +84,11 @@ SETTINGS.update({
     "pfRel2NC500": {"pf": _pf(" nCellsInCoarsestLevel 500;", rel="0.2")},
     "pfRel2NC250": {"pf": _pf(" nCellsInCoarsestLevel 250;", rel="0.2")},
     "FT3": {"gas": [(r"^ForchheimerTolerance\s+\S+;", "ForchheimerTolerance 1e-3;")]},
+    # the template with the grains dilating (PailhaPouliquen, its defaults)
+    "dil": {"params": [(r"^dilatancyModel\s+none;", "dilatancyModel   PailhaPouliquen;")]},
 })
+for _k in ("UPBiGAMG", "UGAMGrel", "UGAMGalg", "dil"):   # on the template's pf lines of today
+    SETTINGS[_k]["pf"] = _pf(" nCellsInCoarsestLevel 250;", rel="0.2")
 
 KEYS = ["name", "level", "settings", "ranks", "cells", "steps", "deltaT", "CoMax",
         "cpu", "cpuPerStep", "clockPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",
@@ -130,13 +134,14 @@ def setup(case, level, settings, steps):
         if n != 1:
             sys.exit(f"{settings}: pf lines not found in {fv}")
     open(fv, "w").write(t)
-    for pat, rep in s.get("gas", []):
-        gp = os.path.join(case, "constant", "gasProperties")
-        t = open(gp).read()
-        t, n = re.subn(pat, rep, t, flags=re.M)
-        if n != 1:
-            sys.exit(f"{settings}: {pat} not found in {gp}")
-        open(gp, "w").write(t)
+    for key, fn in (("gas", "constant/gasProperties"), ("params", "system/siloParameters")):
+        for pat, rep in s.get(key, []):
+            gp = os.path.join(case, *fn.split("/"))
+            t = open(gp).read()
+            t, n = re.subn(pat, rep, t, flags=re.M)
+            if n != 1:
+                sys.exit(f"{settings}: {pat} not found in {gp}")
+            open(gp, "w").write(t)
 
 
 def profile(case):
