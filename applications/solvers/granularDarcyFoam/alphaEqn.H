@@ -36,6 +36,22 @@
 
     if (dilatant)
     {
+        // The packing each cell's region volume holds at the start of the
+        // step, c/alpha in [0, phiMax]: the face value of the solid flux.
+        // Not the packing field, floored at phiMin for the physics, which
+        // in a nearly empty free-surface cell (c/alpha << phiMin) let the
+        // region flux carry out more solids than the cell held
+        volScalarField cPerAlpha
+        (
+            IOobject("cPerAlpha", runTime.timeName(), mesh),
+            grainFractionPtr()
+           /max(alpha1, dimensionedScalar("alphaSmall", dimless, 1e-12)),
+            zeroGradientFvPatchScalarField::typeName
+        );
+        cPerAlpha.primitiveFieldRef() =
+            max(min(cPerAlpha.primitiveField(), dilatancy->phiMax()), 0.0);
+        cPerAlpha.correctBoundaryConditions();
+
         // d(alpha)/dt + div(alpha U) = alpha div(u_p): the granular region
         // grows with its own dilation (source = the mixture divergence)
         MULES::explicitSolve
@@ -61,8 +77,8 @@
         grainPhi = alphaPhi*
         (
             packingSchemeGiven
-          ? fvc::interpolate(packing, phi, packingSchemeName)
-          : upwind<scalar>(mesh, phi).interpolate(packing)
+          ? fvc::interpolate(cPerAlpha, phi, packingSchemeName)
+          : upwind<scalar>(mesh, phi).interpolate(cPerAlpha)
         );
         const scalarField cMax(mesh.nCells(), dilatancy->phiMax());
         const scalarField cMin(mesh.nCells(), Zero);

@@ -79,8 +79,16 @@ if (dilatant)
     }
     else
     {
+        // The boundary types of alpha.grains: where alpha is inletOutlet
+        // (inletValue 0: the orifice, an open top) c is too, so that air
+        // flowing in carries no grains.  With zeroGradient there, the
+        // upwind flux of MULES brought c_P back in with the air, which
+        // fed solids into cells without grains and, once c_P < 0, drove
+        // c further negative every step (the D 20 mm open-top silo of
+        // validation/dilatancy, until the density guard stopped it)
         Info<< "    no grainFraction in " << runTime.timeName()
-            << ": c = alpha.grains phib" << nl;
+            << ": c = alpha.grains phib, with the boundary types of "
+            << alpha1.name() << nl;
         cHeader.readOpt() = IOobject::NO_READ;
         grainFractionPtr.reset
         (
@@ -88,9 +96,10 @@ if (dilatant)
             (
                 cHeader,
                 alpha1*phib,
-                zeroGradientFvPatchScalarField::typeName
+                alpha1.boundaryField().types()
             )
         );
+        grainFractionPtr().correctBoundaryConditions();
     }
 
     packingPtr.reset
