@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""3D cost per step against cells (issue 12): the row 1 3D case
+"""3D cost per step against cells: the row 1 3D case
 (tutorials/cylinderBottomDisk/3D's siloCase options) at several
 resolutions, a fixed number of steps each at a fixed time step
 proportional to the orifice cell size (the Courant-limited step of a
