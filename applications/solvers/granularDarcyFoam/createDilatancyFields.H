@@ -18,7 +18,8 @@ autoPtr<dilatancyModel> dilatancy
 dilatancy->writeData(Info);
 const bool dilatant(dilatancy->active());
 
-// The packing on the faces of the solid flux: upwind (first order) unless
+// The packing on the faces of the solid flux (the cell's c/alpha, alphaEqn.H):
+// upwind (first order) unless
 // system/fvSchemes names a scheme for it, e.g.
 // interpolationSchemes { interpolate(packing) vanLeer phi; }
 const word packingSchemeName("interpolate(packing)");
