@@ -252,27 +252,26 @@ def eq1(D):
 
 
 # Mesh convergence: observed order and Richardson extrapolation over three meshes
+def axi(label, coarse_fine, mid=None):
+    """An axi series on dx 2 / 1 / 0.5 mm: <coarse_fine>-dx2, mid (default
+    <coarse_fine>-dx1), <coarse_fine>-dx0.5."""
+    return (label, (2, 1, 0.5),
+            (f"{coarse_fine}-dx2", mid or f"{coarse_fine}-dx1", f"{coarse_fine}-dx0.5"))
+
+
 MESH_SERIES = [
-    ("axi, 12 L/min (b 0.7)", (2, 1, 0.5),
-     ("macmesh-row1-q12-dx2", "mac-row1-q12", "macmesh-row1-q12-dx0.5")),
-    ("axi, 24 L/min (b 0.7)", (2, 1, 0.5),
-     ("macmesh-row1-q24-dx2", "mac-row1-q24", "macmesh-row1-q24-dx0.5")),
-    ("axi, open top (b 0.7)", (2, 1, 0.5),
-     ("macmesh-row1-open-dx2", "mac-row1-open", "macmesh-row1-open-dx0.5")),
-    ("axi, 12 L/min, no pore-gas source", (2, 1, 0.5),
-     tuple(f"macmeshns-row1-q12-dx{h}" for h in (2, 1, 0.5))),
-    ("axi, 12 L/min, none (Ergun 150/1.75)", (2, 1, 0.5),
-     tuple(f"meshnone-row1-q12-dx{h}" for h in (2, 1, 0.5))),
-    ("axi, 12 L/min, gas at the bulk packing (localPermeability no)", (2, 1, 0.5),
-     ("bulkperm-row1-q12-dx2", "bulkperm-row1-q12", "bulkperm-row1-q12-dx0.5")),
-    ("axi, d 190 um, 12 L/min (b 0.7)", (2, 1, 0.5),
-     ("dmesh-row1-d190-q12-dx2", "mac-row1-d190-q12", "dmesh-row1-d190-q12-dx0.5")),
-    ("axi, d 1129 um, 12 L/min (b 0.7)", (2, 1, 0.5),
-     ("dmesh-row1-d1129-q12-dx2", "mac-row1-d1129-q12", "dmesh-row1-d1129-q12-dx0.5")),
-    ("axi, 12 L/min, phi_eq = phib/(1 + (b I)^2), b 1.4", (2, 1, 0.5),
-     ("npred-n2-b1.4-row1-q12-dx2", "npred-n2-b1.4-row1-q12", "npred-n2-b1.4-row1-q12-dx0.5")),
-    ("axi, 12 L/min, K 1 (b 0.7)", (2, 1, 0.5),
-     ("kmesh-K1-row1-q12-dx2", "ksens-K1-row1-q12", "kmesh-K1-row1-q12-dx0.5")),
+    axi("axi, 12 L/min (b 0.7)", "macmesh-row1-q12", "mac-row1-q12"),
+    axi("axi, 24 L/min (b 0.7)", "macmesh-row1-q24", "mac-row1-q24"),
+    axi("axi, open top (b 0.7)", "macmesh-row1-open", "mac-row1-open"),
+    axi("axi, 12 L/min, no pore-gas source", "macmeshns-row1-q12"),
+    axi("axi, 12 L/min, none (Ergun 150/1.75)", "meshnone-row1-q12"),
+    axi("axi, 12 L/min, gas at the bulk packing (localPermeability no)",
+        "bulkperm-row1-q12", "bulkperm-row1-q12"),
+    axi("axi, d 190 um, 12 L/min (b 0.7)", "dmesh-row1-d190-q12", "mac-row1-d190-q12"),
+    axi("axi, d 1129 um, 12 L/min (b 0.7)", "dmesh-row1-d1129-q12", "mac-row1-d1129-q12"),
+    axi("axi, 12 L/min, phi_eq = phib/(1 + (b I)^2), b 1.4",
+        "npred-n2-b1.4-row1-q12", "npred-n2-b1.4-row1-q12"),
+    axi("axi, 12 L/min, K 1 (b 0.7)", "kmesh-K1-row1-q12", "ksens-K1-row1-q12"),
     ("3D, 12 L/min (b 0.7; dx 6/4/3 mm)", (6, 4, 3),
      ("macmesh3D-row1-q12-dx6", "mac3D-row1-q12", "macmesh3D-row1-q12-dx3")),
     ("3D, 12 L/min (b 0.7; dx 4/3/2 mm)", (4, 3, 2),
@@ -281,10 +280,9 @@ MESH_SERIES = [
        (f"rowmesh-{r}-q12-dx{a:g}", f"mac-{r}-q12", f"rowmesh-{r}-q12-dx{c:g}"))
       for r, (a, b, c) in (("row2", (6, 4, 3)), ("row3", (6, 4, 3)),
                            ("row4", (4.5, 3, 2)), ("row5", (4.5, 3, 2)))] \
-  + [(f"axi, 12 L/min, I filtered over l = {l} mm (b 0.7)", (2, 1, 0.5),
-      tuple(f"nl{l}-row1-q12-dx{h}" for h in (2, 1, 0.5))) for l in ("0.5", "1", "2")] \
-  + [(f"axi, {lab}, l = 2 mm, b {NL_B}", (2, 1, 0.5),
-      tuple(f"nl2b{NL_B}-row1-{tag}-dx{h}" for h in (2, 1, 0.5)))
+  + [axi(f"axi, 12 L/min, I filtered over l = {l} mm (b 0.7)", f"nl{l}-row1-q12")
+     for l in ("0.5", "1", "2")] \
+  + [axi(f"axi, {lab}, l = 2 mm, b {NL_B}", f"nl2b{NL_B}-row1-{tag}")
      for tag, lab in (("open", "open top"), ("q12", "12 L/min"), ("q24", "24 L/min"))]
 out.append("\n## Mesh convergence: observed order and Richardson extrapolation\n")
 out.append("Q against Eq. (1) (open top) or Eq. (23) on three meshes; p is the observed "

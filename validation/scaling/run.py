@@ -39,14 +39,6 @@ SETTINGS = {
     "UrelPf": {"U": '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-8; relTol 1e-3; }',
                "pf": 'pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; }\n'
                      '    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 1e-3; }'},
-    # U with a multigrid inside (relTol 1e-3 as the template): GAMG as the
-    # preconditioner of PBiCGStab, and GAMG whose agglomeration reads the
-    # matrix coefficients (it could see the eta contrast)
-    "UPBiGAMG": {"pf": None, "U": '"U.*" { solver PBiCGStab; preconditioner { preconditioner GAMG; '
-                      'smoother DILU; tolerance 1e-8; relTol 0; } tolerance 1e-8; relTol 1e-3; }'},
-    "UGAMGrel": {"pf": None, "U": '"U.*" { solver GAMG; smoother DILU; tolerance 1e-8; relTol 1e-3; }'},
-    "UGAMGalg": {"pf": None, "U": '"U.*" { solver GAMG; smoother DILU; agglomerator algebraicPair; '
-                      'tolerance 1e-8; relTol 1e-3; }'},
     "Utol6": {"U": '"U.*" { solver PBiCGStab; preconditioner DILU; tolerance 1e-6; relTol 0; }'},
     "pfCoarse": {"pf": 'pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; '
                        'directSolveCoarsest yes; }\n    pfFinal { $pf; relTol 0; }'},
@@ -66,6 +58,9 @@ def _pf(extra="", rel="0.05", tol="1e-10", solver="solver GAMG; smoother DIC;", 
 # are (pattern, replacement) edits of constant/gasProperties
 _PCG = ("solver PCG; preconditioner { preconditioner GAMG; smoother DIC; "
         "tolerance 1e-10; relTol 0; }")
+# the template's pf lines of today, written out (this folder's meshes were
+# made with an older fvSolution)
+PF_NOW = _pf(" nCellsInCoarsestLevel 250;", rel="0.2")
 SETTINGS.update({
     "pfTmpl": {"pf": _pf()},                       # the template's lines, written out
     "pfRel1": {"pf": _pf(rel="0.1")},
@@ -82,13 +77,20 @@ SETTINGS.update({
     "pfPCG": {"pf": _pf(solver=_PCG)},
     "pfRel2NC100": {"pf": _pf(" nCellsInCoarsestLevel 100;", rel="0.2")},
     "pfRel2NC500": {"pf": _pf(" nCellsInCoarsestLevel 500;", rel="0.2")},
-    "pfRel2NC250": {"pf": _pf(" nCellsInCoarsestLevel 250;", rel="0.2")},
+    "pfRel2NC250": {"pf": PF_NOW},
     "FT3": {"gas": [(r"^ForchheimerTolerance\s+\S+;", "ForchheimerTolerance 1e-3;")]},
     # the template with the grains dilating (PailhaPouliquen, its defaults)
-    "dil": {"params": [(r"^dilatancyModel\s+none;", "dilatancyModel   PailhaPouliquen;")]},
+    "dil": {"pf": PF_NOW,
+            "params": [(r"^dilatancyModel\s+none;", "dilatancyModel   PailhaPouliquen;")]},
+    # U with a multigrid inside (relTol 1e-3 as the template): GAMG as the
+    # preconditioner of PBiCGStab, and GAMG whose agglomeration reads the
+    # matrix coefficients (it could see the eta contrast)
+    "UPBiGAMG": {"pf": PF_NOW, "U": '"U.*" { solver PBiCGStab; preconditioner { preconditioner GAMG; '
+                      'smoother DILU; tolerance 1e-8; relTol 0; } tolerance 1e-8; relTol 1e-3; }'},
+    "UGAMGrel": {"pf": PF_NOW, "U": '"U.*" { solver GAMG; smoother DILU; tolerance 1e-8; relTol 1e-3; }'},
+    "UGAMGalg": {"pf": PF_NOW, "U": '"U.*" { solver GAMG; smoother DILU; agglomerator algebraicPair; '
+                      'tolerance 1e-8; relTol 1e-3; }'},
 })
-for _k in ("UPBiGAMG", "UGAMGrel", "UGAMGalg", "dil"):   # on the template's pf lines of today
-    SETTINGS[_k]["pf"] = _pf(" nCellsInCoarsestLevel 250;", rel="0.2")
 
 KEYS = ["name", "level", "settings", "ranks", "cells", "steps", "deltaT", "CoMax",
         "cpu", "cpuPerStep", "clockPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",

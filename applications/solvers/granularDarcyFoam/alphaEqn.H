@@ -41,6 +41,9 @@
         // Not the packing field, floored at phiMin for the physics, which
         // in a nearly empty free-surface cell (c/alpha << phiMin) let the
         // region flux carry out more solids than the cell held
+        // (zeroGradient: on a boundary face the face value is the patch
+        // value, so an outflow face carries its own cell's ratio, not one
+        // of the patch values of c and alpha, which lag a step behind)
         volScalarField cPerAlpha
         (
             IOobject("cPerAlpha", runTime.timeName(), mesh),

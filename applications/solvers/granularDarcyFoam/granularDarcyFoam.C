@@ -184,16 +184,8 @@ int main(int argc, char *argv[])
             }
         }
 
-        if (!stabilityGuardReason.empty())
-        {
-            // densityGuard.H tripped in this step: keep the state reached
-            runTime.writeAndEnd();
-            Info<< nl << "Stability guard: " << stabilityGuardReason
-                << " at t = " << runTime.timeName() << " s; its state is kept"
-                << " as " << runTime.timeName() << ".unstable and the run"
-                << " stops" << nl << endl;
-            continue;
-        }
+        // densityGuard.H tripped in this step: keep the state reached
+        #include "stabilityGuardStop.H"
 
         addProfiling(profDiag, "granularDarcyFoam::diagnostics");
         #include "granularDiagnostics.H"

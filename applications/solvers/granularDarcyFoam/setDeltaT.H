@@ -26,15 +26,7 @@ if (adjustTimeStep)
           + Foam::name(maxCoRatio) + " times its limit "
           + Foam::name(maxCo);
     }
-    if (!stabilityGuardReason.empty())
-    {
-        runTime.writeAndEnd();
-        Info<< nl << "Stability guard: " << stabilityGuardReason
-            << " at t = " << runTime.timeName() << " s; its state is kept as "
-            << runTime.timeName() << ".unstable and the run stops" << nl
-            << endl;
-        continue;                   // runTime.run() closes the records
-    }
+    #include "stabilityGuardStop.H"
 
     runTime.setDeltaT(newDeltaT);
 
