@@ -42,8 +42,9 @@
         // in a nearly empty free-surface cell (c/alpha << phiMin) let the
         // region flux carry out more solids than the cell held
         // (zeroGradient: on a boundary face the face value is the patch
-        // value, so an outflow face carries its own cell's ratio, not one
-        // of the patch values of c and alpha, which lag a step behind)
+        // value, so an outflow face carries its own cell's ratio; the ratio
+        // of c's and alpha's patch values instead moved Q by 3e-6 and
+        // changed the explicit-rate case of tests/stabilityGuard)
         volScalarField cPerAlpha
         (
             IOobject("cPerAlpha", runTime.timeName(), mesh),
