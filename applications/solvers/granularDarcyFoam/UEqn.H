@@ -1,13 +1,14 @@
 // Momentum of the mixture.  The transposed part of div(eta (grad U +
 // grad U^T)) is explicit; the added-and-subtracted Laplacian
-// (transposeStabilisation*eta) makes its lagging dissipative.
+// (transposeStabilisation*eta) makes its lagging dissipative. Its implicit
+// half goes into the one implicit Laplacian, (1 + transposeStabilisation) eta
+// (one matrix assembly instead of two).
 const surfaceScalarField etaf("etaf", fvc::interpolate(eta));
-const surfaceScalarField etaStabf("etaStabf", transposeStabilisation*etaf);
 
 fvVectorMatrix UEqn
 (
     fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
-  - fvm::laplacian(etaf, U)
+  - fvm::laplacian((viscousTransposed ? 1 + transposeStabilisation : 1)*etaf, U)
  ==
     fvOptions(rho, U)
 );
@@ -15,8 +16,7 @@ if (viscousTransposed)
 {
     UEqn -=
         fvc::div(eta*dev2(T(fvc::grad(U))))
-      + fvm::laplacian(etaStabf, U)
-      - fvc::laplacian(etaStabf, U);
+      - fvc::laplacian(transposeStabilisation*etaf, U);
 }
 
 if (wallFriction.active())

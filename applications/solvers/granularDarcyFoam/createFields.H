@@ -318,6 +318,11 @@ volScalarField Kpf
     dimensionedScalar(dimArea/dimDynamicViscosity, Zero),
     zeroGradientFvPatchScalarField::typeName
 );
+// |grad pf| from which each cell's Kpf was last made (-1: not yet): the
+// Picard residual is the change of K that the gradient alone makes
+// (pfEqn.H), so the packing and alpha moving between steps, which one
+// solve takes up, do not force extra iterations
+scalarField GpfUsed(mesh.nCells(), -1);
 
 // Alpha controls
 const dictionary& alphaControls = mesh.solverDict(alpha1.name());

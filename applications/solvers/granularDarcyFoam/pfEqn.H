@@ -4,7 +4,7 @@
 // series).  With a dilatancy model a, b are those of the local packing
 // phi (kappa_v(phi), kappa_i(phi)) and the dilation of the grains is the
 // source: div(K grad pf) = div(u_p).  Darcy: one linear solve.  Forchheimer: Picard iterations on K
-// until K changes by less than ForchheimerTolerance.
+// until the new gradient changes K by less than ForchheimerTolerance.
 if (gasCoupled)
 {
     const scalar aBed = drag->a(phib.value());
@@ -33,14 +33,31 @@ if (gasCoupled)
                 ForchheimerDrag::mobility(aBed/zetaInf, bBed/zetaInf, G);
             const scalar Knew =
                 ForchheimerDrag::blendedMobility(Kbed, Kair, alpha1[celli]);
-            if (Kpf[celli] > 0)
-            {
-                maxDK = max(maxDK, mag(Knew - Kpf[celli])/Knew);
-            }
-            else
+            // Picard residual: K at this step's coefficients (alpha, phi)
+            // with the gradient it was last made from, against K with the
+            // new gradient. A step whose last solve left the gradient
+            // consistent with K to the tolerance needs one solve, however
+            // much the grains moved (with minForchheimerIter 1)
+            const scalar Gused = GpfUsed[celli];
+            if (Gused < 0)
             {
                 maxDK = GREAT;
             }
+            else if (forchheimer)
+            {
+                const scalar Kused =
+                    ForchheimerDrag::blendedMobility
+                    (
+                        ForchheimerDrag::mobility(aCell, bCell, Gused),
+                        ForchheimerDrag::mobility
+                        (
+                            aBed/zetaInf, bBed/zetaInf, Gused
+                        ),
+                        alpha1[celli]
+                    );
+                maxDK = max(maxDK, mag(Knew - Kused)/Knew);
+            }
+            GpfUsed[celli] = G;
             Kpf[celli] = Knew;
         }
         Kpf.correctBoundaryConditions();
