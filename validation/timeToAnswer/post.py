@@ -99,8 +99,9 @@ if tuts:
               "old = maxCo 0.2, fixed end 0.2 s without steadyStop, PCG/DIC pf 1e-10 relTol 0, "
               "ForchheimerTolerance 1e-6 (minForchheimerIter 2), U PBiCGStab relTol 0. "
               "default = the tutorial as siloCase makes it today (steadyStop 0.5 %, GAMG pf "
-              "relTol 0.05 + pfFinal, ForchheimerTolerance 1e-4, minForchheimerIter 1, U relTol "
-              "1e-3, maxCo 0.2). Targets: Q within 1 %, CPU old/default >= 3.", "",
+              "relTol 0.2 + pfFinal 1e-3, ForchheimerTolerance 3e-2 on the change of K that the "
+              "new gradient makes, minForchheimerIter 1, U relTol 1e-3, maxCo 0.2; "
+              "boxBottomSlot/3D maxCo 0.5). Targets: Q within 1 %, CPU old/default >= 3.", "",
               "| tutorial | cells | old: steps, CPU [s], Q [g/s] | default: stop [s], steps, CPU [s], Q [g/s] | CPU old / default | Q default - old |",
               "| --- | --- | --- | --- | --- | --- |"]
     mk = {"axi": "o", "3D": "s"}
@@ -132,11 +133,12 @@ if tuts:
 
 # The Courant study: every tutorial at its defaults with maxCo 0.2 (default),
 # 0.35, 0.5 and 1, against "old" (run.py tut_<tutorial>_co035 ...)
-CO = [("default", "0.2"), ("co035", "0.35"), ("co05", "0.5"), ("co1", "1")]
+CO = [("co02", "0.2"), ("co035", "0.35"), ("co05", "0.5"), ("co1", "1")]
 ctuts = [k for k in tuts if any(("tut_%s_%s" % (k, c)) in rows for c, _ in CO[1:])]
 if ctuts:
     lines += ["## The Courant limit of every tutorial", "",
-              "Each tutorial at its defaults with maxCo = maxAlphaCo 0.2 (the default), 0.35, "
+              "Each tutorial at its defaults with maxCo = maxAlphaCo 0.2 (the default but for "
+              "boxBottomSlot/3D, 0.5), 0.35, "
               "0.5 and 1 (siloCase -maxCo), against old (maxCo 0.2, fixed end 0.2 s, the "
               "solvers before). Per cell: stop time [s] (- = not steady by 0.2 s), steps, "
               "CPU old / this run, Q - Q_old.", "",
@@ -149,6 +151,8 @@ if ctuts:
         cells, xs, ys = [], [], []
         for c, v in CO:
             r = rows.get("tut_%s_%s" % (k, c))
+            if r is None and c == "co02":
+                r = rows.get("tut_%s_default" % k)   # the tutorial's own maxCo is 0.2
             if r is None:
                 cells.append("")
                 continue

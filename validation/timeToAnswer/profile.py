@@ -46,19 +46,34 @@ def main(argv):
     cpu = float(re.findall(r"ExecutionTime = ([0-9.]+) s", text)[-1])
     times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.e+-]+$", d)), key=float)
     prof = open(os.path.join(case, times[-1], "uniform", "profiling")).read()
-    ents = re.findall(r'description\s+"([^"]*)";\s*calls\s+(\d+);\s*totalTime\s+([0-9.e+-]+);'
-                      r'\s*childTime\s+([0-9.e+-]+);', prof)
-    loop = [float(t) for d, c, t, ch in ents if d.startswith("time.run()")][0]
+    ents = re.findall(r'id\s+(\d+);\s*(?:parentId\s+(\d+);\s*)?description\s+"([^"]*)";'
+                      r'\s*calls\s+(\d+);\s*totalTime\s+([0-9.e+-]+);\s*childTime\s+([0-9.e+-]+);',
+                      prof)
+    # v1912's lduMatrix::solver starts its profiling trigger in its
+    # constructor and stops it in its destructor: a GAMG solver builds its
+    # coarsest-level solver ("coarsestLevelCorr") when it is constructed, so
+    # that scope spans the lifetime of the GAMG solve, not the work of the
+    # coarsest level. It is not subtracted from its parent's own part.
+    CLC = "lduMatrix::solver.coarsestLevelCorr"
+    clc = {}
+    for i, pid, d, c, t, ch in ents:
+        if d == CLC:
+            clc[pid] = clc.get(pid, 0) + float(t)
+    loop = [float(t) for i, pid, d, c, t, ch in ents if d.startswith("time.run()")][0]
     print(f"{os.path.relpath(src, top)}: {steps} steps to {o['endTime']} s, solver CPU "
           f"{cpu:.2f} s ({1e3*cpu/steps:.1f} ms per step); profiled time loop {loop:.2f} s")
     print("| scope | calls | per step [ms] | own part per step [ms] | share of the time loop |")
     print("| --- | --- | --- | --- | --- |")
-    for d, c, t, ch in sorted(ents, key=lambda e: -float(e[2])):
-        t, ch = float(t), float(ch)
+    for i, pid, d, c, t, ch in sorted(ents, key=lambda e: -float(e[4])):
+        t, ch = float(t), float(ch) - clc.get(i, 0)
         if d.startswith(("application::", "time.run()", "functionObjects")) or t < 0.01*loop:
             continue
+        if d == CLC:
+            continue
         print(f"| {d} | {c} | {1e3*t/steps:.2f} | {1e3*(t - ch)/steps:.2f} | {100*t/loop:.0f} % |")
-
+    if clc:
+        print(f"\n({CLC} left out: in v1912 it times the lifetime of the coarsest-level "
+              "solver object, which spans the whole GAMG solve, not the coarsest level's work)")
 
 if __name__ == "__main__":
     main(sys.argv[1:])

@@ -239,11 +239,13 @@ def tut_name(tut, kind):
 TUTRUNS = {}
 for _t in TUTORIALS:
     TUTRUNS[tut_name(_t, "old")] = (_t, [], OLD_EDITS, "old: maxCo 0.2, PCG pf, FT 1e-6, end 0.2 s")
-    TUTRUNS[tut_name(_t, "default")] = (_t, [], [], "default: steadyStop, GAMG pf, FT 1e-4")
-# the Courant study of every tutorial: its defaults with -maxCo 0.35 / 0.5 / 1
-# (maxAlphaCo follows), against "default" (0.2) and "old"
+    TUTRUNS[tut_name(_t, "default")] = (_t, [], [], "default: steadyStop, GAMG pf, FT 3e-2")
+# the Courant study of every tutorial: its defaults with -maxCo 0.2 / 0.35 /
+# 0.5 / 1 (maxAlphaCo follows), against "old" (co02 is "default" for the
+# tutorials whose Allrun sets no -maxCo: post.py takes default when co02 is
+# missing)
 for _t in TUTORIALS:
-    for _k, _c in (("co035", "0.35"), ("co05", "0.5"), ("co1", "1")):
+    for _k, _c in (("co02", "0.2"), ("co035", "0.35"), ("co05", "0.5"), ("co1", "1")):
         TUTRUNS[tut_name(_t, _k)] = (_t, ["-maxCo", _c], [], "default, maxCo " + _c)
 # the U solve (validation/scaling): today's template U (relTol 0, "pre"),
 # relTol 1e-3 ("urel"), and with pfFinal relTol 1e-3 too ("urelpf")
