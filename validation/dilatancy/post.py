@@ -122,6 +122,7 @@ for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
                    ("bulkperm-row1-q12", "Macdonald at phib (localPermeability no), axi dx 1 mm"),
                    ("npred-n2-b1.4-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^2), b 1.4, axi dx 1 mm"),
                    ("npred-n3-b1.8-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^3), b 1.8, axi dx 1 mm"),
+                   ("npred-n1.5-b1.1-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^1.5), b 1.1, axi dx 1 mm"),
                    ("kpred-K2-b0.93-row1-q12", "Macdonald, K 2, b 0.93, axi dx 1 mm"),
                    ("nl2b1.1-row1-q12-dx1", "Macdonald, l 2 mm, b 1.1, axi dx 1 mm")):
     s = axis_slopes(os.path.join(runs, name))

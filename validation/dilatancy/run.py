@@ -39,6 +39,12 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   nrows  : n 2, b 1.4: rows 2-5, row 1 in 3D, d 190 and 1129 um at 12 L/min
   n3     : n 3: the open top at b 1.2, 1.5, 1.8; 12 and 24 L/min at b N3B
   npred  : n 2 with b NB: 12 and 24 L/min, 12 L/min on dx 2 and 0.5 mm
+  n15more: n 1.5, b 1.1: the other row 1 points in 3D; open top, 12 and 24
+           L/min on the axi dx 2 and 0.5 mm meshes
+  nbev   : Beverloo D 15 and 20 mm (top open) for n 1 / 1.5 / 2 at their
+           calibrated b, Macdonald's constants
+  n15    : n 1.5: the open top at b 0.9, 1.0, 1.1; at b N15B the closed top,
+           6 / 12 / 24 L/min, rows 2-5, row 1 in 3D, d 190 and 1129 um
   kcal   : b recalibrated on the open top for K = 1 and 2
   kpred  : 12 and 24 L/min for K:b pairs (KB="1:1.2,2:0.9")
   gap    : rows 4 and 5 without air with 4 and 5 cells across the 3.5 mm
@@ -359,6 +365,40 @@ if "n3" in want:
     for tag, q in (("q12", 12), ("q24", 24)):
         jobs.append(dict(name=f"npred-n3-b{b3:g}-row1-{tag}", row="row1", qlpm=q,
                          coeffs=dict(b=b3, n=3), perm=MACDONALD, endTime=0.3))
+if "n15" in want:
+    # n 1.5, between SedFoam's 1 and the probe's 2: the open top at b 0.9,
+    # 1.0, 1.1 (calibration), then the points of nrows and 6 / 12 / 24 L/min
+    # and the closed top at b N15B (default 1.0)
+    for b in (0.9, 1.0, 1.1):
+        jobs.append(dict(name=f"ncal-n1.5-b{b}-row1-open", row="row1", qlpm=0,
+                         top_bc="open", coeffs=dict(b=b, n=1.5), perm=MACDONALD,
+                         endTime=0.3))
+    b15 = float(os.environ.get("N15B", "1.0"))
+    c15 = dict(b=b15, n=1.5)
+    for tag, q, tb in (("closed", 0, "inject"), ("q6", 6, "inject"), ("q12", 12, "inject"),
+                       ("q24", 24, "inject")):
+        jobs.append(dict(name=f"npred-n1.5-b{b15:g}-row1-{tag}", row="row1", qlpm=q,
+                         top_bc=tb, coeffs=c15, perm=MACDONALD, endTime=0.3))
+    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
+        jobs.append(dict(name=f"nrows-n1.5-b{b15:g}-{r}-q12", row=r, qlpm=12,
+                         coeffs=c15, perm=MACDONALD, endTime=0.3))
+    for d in (190e-6, 1129e-6):
+        jobs.append(dict(name=f"nrows-n1.5-b{b15:g}-row1-d{d*1e6:.0f}-q12", row="row1",
+                         qlpm=12, d=d, coeffs=c15, perm=MACDONALD, endTime=0.3))
+if "n15more" in want:
+    # n 1.5, b 1.1 beyond n15: the row 1 points in 3D (tutorial mesh), and
+    # 12 / 24 L/min and the open top on the axi dx 2 and 0.5 mm meshes
+    c15 = dict(b=1.1, n=1.5)
+    for tag, q, d, tb in ROW1:
+        if d is None and tag != "q12":
+            jobs.append(dict(name=f"n15-3D-row1-{tag}", row="row1-3D", qlpm=q,
+                             top_bc=tb, coeffs=c15, perm=MACDONALD,
+                             endTime=0.4 if q == 0 else 0.12))
+    for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
+        for dx in (2, 0.5):
+            jobs.append(dict(name=f"n15mesh-row1-{tag}-dx{dx}", row="row1", qlpm=q,
+                             top_bc=tb, coeffs=c15, perm=MACDONALD,
+                             endTime=0.3, args=("-dx", str(dx))))
 if "npred" in want:
     # n 2 with its calibrated b (NB, default 1.4): 12 and 24 L/min, and 12
     # L/min on the axi dx 2 and 0.5 mm meshes
@@ -425,6 +465,16 @@ if "bev" in want:
                 continue                      # pred-row1-open
             jobs.append(dict(name=f"bev-D{D}-{'b0.7' if dil else 'none'}", row="row1",
                              qlpm=0, top_bc="open", dil=dil, coeffs=dict(b=0.7),
+                             endTime=0.16 if D < 20 else 0.24, args=("-D", str(D))))
+if "nbev" in want:
+    # the open-top Beverloo curve of row 1 (D 15, 20 mm; D 10 is the
+    # calibration run) for n 1 / 1.5 / 2 with b calibrated at D 10, all with
+    # Macdonald's constants: Eq. (1) over D, top open, is the data that could
+    # fix n without the air points
+    for n, b in ((1, 0.7), (1.5, 1.1), (2, 1.4)):
+        for D in (15, 20):
+            jobs.append(dict(name=f"nbev-n{n:g}-b{b:g}-D{D}", row="row1", qlpm=0,
+                             top_bc="open", coeffs=dict(b=b, n=n), perm=MACDONALD,
                              endTime=0.16 if D < 20 else 0.24, args=("-D", str(D))))
 only = os.environ.get("ONLY")       # comma-separated run names
 if only:
