@@ -388,6 +388,8 @@ bool Foam::functionObjects::orificeMassFlow::read(const dictionary& dict)
         Info<< "    steadyStop       tolerance " << stop_.tolerance()
             << ", minWindow " << stop_.minWindow() << " s"
             << (stop_.restartWindow() ? ", window from this run's start" : "")
+            << ", window the last " << stop_.windowFraction()
+            << " of the flow so far"
             << " (end time " << time_.endTime().value() << " s at most)"
             << nl;
     }

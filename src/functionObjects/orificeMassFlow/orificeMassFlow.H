@@ -75,6 +75,7 @@ Usage
             tolerance       0.005;
             minWindow       0.02;
             restartWindow   no;
+            windowFraction  0.5;
         }
         analytical
         {
@@ -100,7 +101,7 @@ Usage
         scale        | mesh-to-silo factor: 360/angle (wedge), silo/mesh thickness (2D slice) | no | 1
         steadyTolerance | relative band of the steady window [steadyBand] | no | 0.1
         steadyAveraging | running-mean width / flow period [steadyBand] | no  | 0.05
-        steadyStop   | enabled, tolerance, minWindow [s], restartWindow [steadyStopDetector] | no |
+        steadyStop   | enabled, tolerance, minWindow [s], restartWindow, windowFraction [steadyStopDetector] | no |
         analytical   | siloFlowModel dict, plus Qair [m3/s] [siloModelComparison] | no |
         writePrecision | digits in the .dat file [dischargeRecord] | no  | controlDict
         log          | write to standard output            | no  | yes

@@ -104,7 +104,13 @@ struct analyticWindow
 };
 
 
-analyticWindow window(const signal& s, const double t, const double minWindow)
+analyticWindow window
+(
+    const signal& s,
+    const double t,
+    const double minWindow,
+    const double fraction = 0.5
+)
 {
     // Start of the flow: Q(tf) = Q(t)/4 (Q increasing), by bisection
     double tf = 0;
@@ -120,7 +126,7 @@ analyticWindow window(const signal& s, const double t, const double minWindow)
     }
 
     analyticWindow w{false, 0, 0, 0};
-    w.L = std::max(minWindow, 0.5*(t - tf));
+    w.L = std::max(minWindow, fraction*(t - tf));
     const double a = t - w.L;
     if (a < tf)
     {
@@ -255,6 +261,66 @@ int main()
             atStop.spread <= tol, std::to_string(atStop.spread));
     }
 
+    // --- windowFraction 0.25: the same signal stops at its analytic time,
+    //     sooner than with the default second half -------------------------
+    {
+        const double Q0 = 0.05, tau = 0.01, dt = 1e-5, f = 0.25;
+        const signal s(saturating(Q0, tau));
+        auto analyticStop = [&](const double frac)
+        {
+            double t0 = dt;
+            while (!window(s, t0, minWindow, frac).valid)
+            {
+                t0 += dt;
+            }
+            const double tS = root
+            (
+                [&](double t){ return window(s, t, minWindow, frac).spread - tol; },
+                t0, 20*tau
+            );
+            return root
+            (
+                [&](double t)
+                {
+                    return t - tS - window(s, t, minWindow, frac).L/3;
+                },
+                tS, 20*tau
+            );
+        };
+        const double tStop = analyticStop(f), tStop05 = analyticStop(0.5);
+
+        steadyStopDetector det(tol, minWindow, false, 0, f);
+        dischargeHistory h;
+        double tStopDet = -1;
+        steadyStopDetector::window atStop{};
+        for (label i = 1; i <= label(20*tau/dt); ++i)
+        {
+            const double t = i*dt;
+            h.append(t, s.Q(t), s.m(t));
+            if (det.update(h, t))
+            {
+                tStopDet = t;
+                atStop = det.last();
+                break;
+            }
+        }
+        Info<< "saturating signal, windowFraction " << f << ": analytic stop "
+            << tStop << " s (" << tStop05 << " s with 0.5), detector "
+            << tStopDet << " s" << endl;
+        check("windowFraction 0.25: stop at its analytic time (within 3 dt)",
+            tStopDet > 0 && std::fabs(tStopDet - tStop) <= 3*dt,
+            "detector " + std::to_string(tStopDet) + " s, analytic "
+          + std::to_string(tStop) + " s");
+        check("windowFraction 0.25: stops sooner than 0.5 (analytic)",
+            tStop < tStop05 - 10*dt,
+            std::to_string(tStop) + " s against " + std::to_string(tStop05) + " s");
+        const analyticWindow aw(window(s, tStopDet, minWindow, f));
+        close("windowFraction 0.25: window length at the stop (2 dt)",
+            atStop.tEnd - atStop.tStart, aw.L, 2*dt/aw.L);
+        check("windowFraction 0.25: Q at the stop within the tolerance of Q0",
+            std::fabs(atStop.Q/Q0 - 1) <= tol, std::to_string(atStop.Q/Q0 - 1));
+    }
+
     // --- Linear drift: never steady -----------------------------------------
     for (const double T : {0.1, 1.0, 2.0})
     {
@@ -356,6 +422,9 @@ int main()
         close("read: tolerance", det.tolerance(), 0.01, 0);
         close("read: minWindow", det.minWindow(), 0.03, 0);
         check("read: restartWindow default no", !det.restartWindow(), "yes");
+        close("read: windowFraction default 0.5", det.windowFraction(), 0.5, 0);
+        det.read(dict("steadyStop { tolerance 0.01; minWindow 0.03; windowFraction 0.25; }"));
+        close("read: windowFraction", det.windowFraction(), 0.25, 0);
 
         det.read(dict("steadyStop { enabled no; }"));
         check("read: enabled no", !det.enabled(), "enabled");
@@ -368,6 +437,12 @@ int main()
                 det.read(dict("steadyStop { tolerance 2; minWindow 1; }"));
             },
             {"tolerance"});
+        expectFatal("windowFraction 1 (outside (0, 1)) names it",
+            [&]()
+            {
+                det.read(dict("steadyStop { tolerance 0.01; minWindow 1; windowFraction 1; }"));
+            },
+            {"windowFraction"});
         expectFatal("missing minWindow names it",
             [&](){ det.read(dict("steadyStop { tolerance 0.01; }")); },
             {"minWindow"});

@@ -29,6 +29,7 @@ Foam::steadyStopDetector::steadyStopDetector(const scalar runStartTime)
     tolerance_(0.005),
     minWindow_(0),
     restartWindow_(false),
+    windowFraction_(0.5),
     runStartTime_(runStartTime),
     stopped_(false),
     stopTime_(0),
@@ -42,7 +43,8 @@ Foam::steadyStopDetector::steadyStopDetector
     const scalar tolerance,
     const scalar minWindow,
     const bool restartWindow,
-    const scalar runStartTime
+    const scalar runStartTime,
+    const scalar windowFraction
 )
 :
     steadyStopDetector(runStartTime)
@@ -51,6 +53,7 @@ Foam::steadyStopDetector::steadyStopDetector
     tolerance_ = tolerance;
     minWindow_ = minWindow;
     restartWindow_ = restartWindow;
+    windowFraction_ = windowFraction;
 }
 
 
@@ -74,6 +77,8 @@ void Foam::steadyStopDetector::read(const dictionary& dict)
     tolerance_ = get(sDict, "tolerance", dimless, fraction()).value();
     minWindow_ = get(sDict, "minWindow", dimTime, positive()).value();
     restartWindow_ = sDict.getOrDefault<bool>("restartWindow", false);
+    windowFraction_ =
+        getOrDefault(sDict, "windowFraction", dimless, 0.5, fraction()).value();
 }
 
 
@@ -127,7 +132,7 @@ Foam::steadyStopDetector::window Foam::steadyStopDetector::evaluate
     // Window: the second half of the flow so far, at least minWindow
     const scalar tFlow = tHist[first];
     const scalar tNow = tHist[n - 1];
-    const scalar length = max(minWindow_, 0.5*(tNow - tFlow));
+    const scalar length = max(minWindow_, windowFraction_*(tNow - tFlow));
     const scalar tA = tNow - length;
 
     if (tA < tFlow - SMALL)

@@ -20,8 +20,8 @@ Class
 
 Description
     The steady-state stop of orificeMassFlow: after each row the trailing
-    window (the second half of the flow so far, at least \c minWindow) is
-    split in thirds; when the least-squares slopes of the discharged mass
+    window (the last \c windowFraction of the flow so far, by default its
+    second half, at least \c minWindow) is split in thirds; when the least-squares slopes of the discharged mass
     over the thirds (10 rows each at least) agree to \c tolerance
     (relative to the slope over the window) at every row for a third of
     the window, the discharge is steady and the window's slope is the
@@ -39,6 +39,7 @@ Description
         tolerance     | relative spread of the thirds (0-1) | yes     |
         minWindow     | shortest trailing window [s]       | yes      |
         restartWindow | window starts no earlier than this run's start | no | no
+        windowFraction | trailing part of the flow so far that the window spans, in (0, 1) (smaller stops sooner after a short transient, e.g. a run continued from a nearby steady state) | no | 0.5
     \endtable
 
 SourceFiles
@@ -100,6 +101,9 @@ private:
         //- Window starts no earlier than this run's start time
         bool restartWindow_;
 
+        //- Trailing part of the flow so far that the window spans
+        scalar windowFraction_;
+
         //- Start time of this run (not of the first run) [s]
         scalar runStartTime_;
 
@@ -130,7 +134,8 @@ public:
             const scalar tolerance,
             const scalar minWindow,
             const bool restartWindow,
-            const scalar runStartTime
+            const scalar runStartTime,
+            const scalar windowFraction = 0.5
         );
 
 
@@ -170,6 +175,11 @@ public:
         bool restartWindow() const
         {
             return restartWindow_;
+        }
+
+        scalar windowFraction() const
+        {
+            return windowFraction_;
         }
 
         //- Last evaluation made by update()
