@@ -338,13 +338,19 @@ if "bulkperm" in want:
                          row="row1", qlpm=q, top_bc=tb,
                          coeffs=dict(b=0.7, localPermeability="no"), perm=MACDONALD,
                          endTime=0.3, args=("-dx", str(dx))))
+def n_calibration(n, bs):
+    """The open top of row 1 (axi dx 1 mm) for phi_eq = phib/(1 + (b I)^n)
+    at each b of bs: the calibration of b for that n"""
+    for b in bs:
+        jobs.append(dict(name=f"ncal-n{n:g}-b{b}-row1-open", row="row1", qlpm=0,
+                         top_bc="open", coeffs=dict(b=b, n=n), perm=MACDONALD,
+                         endTime=0.3))
+
+
 if "ncal" in want:
     # phi_eq = phib/(1 + (b I)^2): the dilation confined to high I (near the
     # exit); b calibrated on the open top
-    for b in (1.0, 1.4, 1.5, 2.0):
-        jobs.append(dict(name=f"ncal-n2-b{b}-row1-open", row="row1", qlpm=0,
-                         top_bc="open", coeffs=dict(b=b, n=2), perm=MACDONALD,
-                         endTime=0.3))
+    n_calibration(2, (1.0, 1.4, 1.5, 2.0))
 if "nrows" in want:
     # n 2, b 1.4 on the other rows and grain sizes at 12 L/min (default
     # tutorial meshes): does the confined dilation help beyond row 1 axi?
@@ -357,10 +363,7 @@ if "nrows" in want:
 if "n3" in want:
     # n 3: the open top at b 1.2 and 1.5 (calibration), then 12 and 24 L/min
     # at N3B (default 1.8)
-    for b in (1.2, 1.5, 1.8):
-        jobs.append(dict(name=f"ncal-n3-b{b}-row1-open", row="row1", qlpm=0,
-                         top_bc="open", coeffs=dict(b=b, n=3), perm=MACDONALD,
-                         endTime=0.3))
+    n_calibration(3, (1.2, 1.5, 1.8))
     b3 = float(os.environ.get("N3B", "1.8"))
     for tag, q in (("q12", 12), ("q24", 24)):
         jobs.append(dict(name=f"npred-n3-b{b3:g}-row1-{tag}", row="row1", qlpm=q,
@@ -369,10 +372,7 @@ if "n15" in want:
     # n 1.5, between SedFoam's 1 and the probe's 2: the open top at b 0.9,
     # 1.0, 1.1 (calibration), then the points of nrows and 6 / 12 / 24 L/min
     # and the closed top at b N15B (default 1.0)
-    for b in (0.9, 1.0, 1.1):
-        jobs.append(dict(name=f"ncal-n1.5-b{b}-row1-open", row="row1", qlpm=0,
-                         top_bc="open", coeffs=dict(b=b, n=1.5), perm=MACDONALD,
-                         endTime=0.3))
+    n_calibration(1.5, (0.9, 1.0, 1.1))
     b15 = float(os.environ.get("N15B", "1.0"))
     c15 = dict(b=b15, n=1.5)
     for tag, q, tb in (("closed", 0, "inject"), ("q6", 6, "inject"), ("q12", 12, "inject"),
