@@ -5,16 +5,32 @@
 # after the other in one session.  Writes gasCost2D.csv.
 #   new pf: pf GAMG relTol 0.05 (non-final Picard iterations), pfFinal
 #   GAMG tolerance 1e-10 relTol 0, ForchheimerTolerance 1e-4,
-#   minForchheimerIter 1 (needs the pfEqn.H of issue 12); new3: the same
-#   with ForchheimerTolerance 1e-3
+#   minForchheimerIter 1; new3: the same with ForchheimerTolerance 1e-3.
+#   gasCost2D.sh -template: the siloCase template's pf solve as it is
+#   (etc/siloCase/system/fvSolution's pf/pfFinal lines, ForchheimerTolerance
+#   3e-2 on the gradient-only Picard residual, minForchheimerIter 1),
+#   none / Darcy / Forchheimer in turn, three rounds; writes
+#   gasCost2D_template.csv.
 here=$(cd "${0%/*}" && pwd)
 top=$(cd "$here/../.." && pwd)
 [ -n "${WM_PROJECT_DIR:-}" ] || . "$top/etc/bashrc"
 runs=$top/run/timeToAnswer/gasCost2D
 rm -rf "$runs"; mkdir -p "$runs"
 out=$here/gasCost2D.csv
+variants="none:today Darcy:today Forchheimer:today Darcy:new Forchheimer:new Forchheimer:new3"
+if [ "${1:-}" = -template ]
+then
+    out=$here/gasCost2D_template.csv
+    variants=""
+    for r in 1 2 3; do
+        variants="$variants none:tmpl$r Darcy:tmpl$r Forchheimer:tmpl$r Darcy:pcg$r Forchheimer:pcg$r"
+    done
+fi
+tmplPf=$(grep -E '^ *pf(Final)? \{' "$top/etc/siloCase/system/fvSolution")
+# pcg: the template's tolerances with PCG/DIC instead of GAMG (small meshes)
+pcgPf=$(echo "$tmplPf" | sed 's/solver GAMG; smoother DIC;/solver PCG; preconditioner DIC;/; s/ nCellsInCoarsestLevel 250;//')
 echo "name,gasModel,pf,steps,cpu_s,Q_kg_s_m,pf_solves,pf_iterations,picard_mean" > "$out"
-for v in none:today Darcy:today Forchheimer:today Darcy:new Forchheimer:new Forchheimer:new3
+for v in $variants
 do
     m=${v%%:*}; pf=${v#*:}
     c=$runs/${m}_$pf
@@ -24,7 +40,18 @@ do
     sed -i "s/gasModel none;/gasModel $m;/" constant/gasProperties
     sed -i "s/^d 0.5e-3;/d 538e-6;/" constant/granularProperties
     sed -i "s/Qair constant 0;/Qair constant 5e-6;/" 0/pf
-    if [ "$pf" != today ]
+    if [ "${pf#tmpl}" != "$pf" ] || [ "${pf#pcg}" != "$pf" ]
+    then
+        lines=$tmplPf; [ "${pf#pcg}" != "$pf" ] && lines=$pcgPf
+        /usr/bin/python3 - "$lines" <<'PY'
+import re, sys
+p = "system/fvSolution"
+s = open(p).read()
+s = re.sub(r"^ *pf \{.*\}", lambda m: sys.argv[1], s, count=1, flags=re.M)
+open(p, "w").write(s)
+PY
+        printf 'ForchheimerTolerance 3e-2;\nminForchheimerIter 1;\n' >> constant/gasProperties
+    elif [ "$pf" != today ]
     then
         sed -i 's/^ *pf {.*}/    pf { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.05; }\n    pfFinal { solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }/' system/fvSolution
         ftol=1e-4; [ "$pf" = new3 ] && ftol=1e-3
@@ -38,7 +65,9 @@ n, m, pf = sys.argv[1:4]
 log = open("log.granularDarcyFoam").read()
 steps = len(re.findall(r"^Time = ", log, flags=re.M))
 cpu = float(re.findall(r"ExecutionTime = ([0-9.e+-]+) s", log)[-1])
-Q = [l.split()[1] for l in open("postProcessing/discharge/0/steadyFlow.dat") if l.startswith("Q ")][0]
+import glob
+sf = sorted(glob.glob("postProcessing/*/0/steadyFlow.dat"))[0]   # the case's orificeMassFlow
+Q = [l.split()[1] for l in open(sf) if l.startswith("Q ")][0]
 its = [int(x) for x in re.findall(r"Solving for pf,.*No Iterations (\d+)", log)]
 pic = [int(x) for x in re.findall(r"Forchheimer\): ([0-9]+) Picard", log)]
 print(f"{n},{m},{pf},{steps},{cpu:.2f},{Q},{len(its)},{sum(its)},{sum(pic)/len(pic) if pic else ''}")
