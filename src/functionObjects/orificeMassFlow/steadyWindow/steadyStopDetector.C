@@ -129,7 +129,8 @@ Foam::steadyStopDetector::window Foam::steadyStopDetector::evaluate
         ++first;
     }
 
-    // Window: the second half of the flow so far, at least minWindow
+    // Window: the last windowFraction of the flow so far (by default its
+    // second half), at least minWindow
     const scalar tFlow = tHist[first];
     const scalar tNow = tHist[n - 1];
     const scalar length = max(minWindow_, windowFraction_*(tNow - tFlow));
