@@ -37,7 +37,8 @@ if (gasCoupled)
             // with the gradient it was last made from, against K with the
             // new gradient. A step whose last solve left the gradient
             // consistent with K to the tolerance needs one solve, however
-            // much the grains moved (with minForchheimerIter 1)
+            // much the grains moved (with minForchheimerIter 1). After the
+            // first pass the coefficients are those Kpf was made with.
             const scalar Gused = GpfUsed[celli];
             if (Gused < 0)
             {
@@ -46,7 +47,9 @@ if (gasCoupled)
             else if (forchheimer)
             {
                 const scalar Kused =
-                    ForchheimerDrag::blendedMobility
+                    iter > 1
+                  ? Kpf[celli]
+                  : ForchheimerDrag::blendedMobility
                     (
                         ForchheimerDrag::mobility(aCell, bCell, Gused),
                         ForchheimerDrag::mobility
