@@ -314,6 +314,8 @@ COMMENTS = {
     "dilatancyModel": "none | PailhaPouliquen",
     "permeabilityModel": "Ergun | Darcy | constant",
     "top": "gas at the top: inject (Qair, 0 = closed) | open (p_f = 0)",
+    "gamgCoarsestCells": "system/fvSolution: GAMG nCellsInCoarsestLevel of "
+    "p_rgh and pf, cells/100 in [10, 500]",
 }
 
 
@@ -421,6 +423,27 @@ def write_case(case, par, cmdline):
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
 
 
+def mesh_cells(case):
+    """The cell count of case's mesh (the owner file's note)."""
+    owner = os.path.join(case, "constant", "polyMesh", "owner")
+    try:
+        with open(owner) as f:
+            m = re.search(r"nCells:\s*(\d+)", f.read(4096))
+    except OSError:
+        m = None
+    if not m:
+        raise CaseError("%s: no cell count (nCells) in its header" % owner)
+    return int(m.group(1))
+
+
+def gamg_coarsest_cells(cells):
+    """nCellsInCoarsestLevel of the p_rgh and pf multigrid: a hundredth of
+    the cells, within [10, 500] (validation/scaling, "The coarsest GAMG
+    level"). OpenFOAM makes one agglomeration per mesh, so the two solves
+    must share the value."""
+    return int(min(500, max(10, round(cells/100.0))))
+
+
 def results(case):
     """Results of an earlier run in case: time directories > 0,
     processor*, postProcessing."""
@@ -461,6 +484,7 @@ def main(argv=None):
     if rc:
         return rc
     try:
+        par["gamgCoarsestCells"] = gamg_coarsest_cells(mesh_cells(case))
         write_case(case, par, cmdline)
         run(["setFields"], "log.siloCase.setFields", case)
         run(["topoSet"], "log.siloCase.topoSet", case)

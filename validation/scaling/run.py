@@ -92,6 +92,24 @@ SETTINGS.update({
                       'tolerance 1e-8; relTol 1e-3; }'},
 })
 
+# the coarsest GAMG level of today's template pf lines (pfFinal tolerance
+# 1e-4).  v1912 keeps one GAMGAgglomeration per mesh, made by the first
+# GAMG solve (pf's, in the first time step): p_rgh's multigrid gets pf's
+# coarsest level too, so these settings move the p_rgh solve as well.
+def _pfNC(n, final_tol="1e-4"):
+    o = f"solver GAMG; smoother DIC; nCellsInCoarsestLevel {n};"
+    return (f"pf {{ {o} tolerance 1e-10; relTol 0.2; }}\n"
+            f"    pfFinal {{ {o} tolerance {final_tol}; relTol 1e-3; }}")
+
+
+SETTINGS.update({f"tmplNC{n}": {"pf": _pfNC(n)} for n in (10, 25, 50, 100, 250, 500)})
+# today's template: p_rgh and pf at the coarsest level siloCase gives the
+# mesh (gdf.siloCase.gamg_coarsest_cells: cells/100 in [10, 500]), pfFinal
+# tolerance 1e-3
+SETTINGS["gamg"] = {"pf": _pfNC("$gamgCoarsestCells", "1e-3"),
+                    "p": "p_rgh { solver GAMG; smoother DIC; tolerance 1e-8; relTol 0.01; "
+                         "nCellsInCoarsestLevel $gamgCoarsestCells; }"}
+
 KEYS = ["name", "level", "settings", "ranks", "cells", "steps", "deltaT", "CoMax",
         "cpu", "cpuPerStep", "clockPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",
         "tU", "tp_rgh", "tpf", "talpha", "tOther"]
@@ -135,6 +153,14 @@ def setup(case, level, settings, steps):
         t, n = re.subn(r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}", lambda m: "    " + s["pf"], t, flags=re.M)
         if n != 1:
             sys.exit(f"{settings}: pf lines not found in {fv}")
+    if "p" in s:
+        t, n = re.subn(r"^\s*p_rgh \{.*\}", lambda m: "    " + s["p"], t, flags=re.M)
+        if n != 1:
+            sys.exit(f"{settings}: p_rgh line not found in {fv}")
+    if "$gamgCoarsestCells" in t:
+        sys.path.insert(0, os.path.join(top, "python"))
+        from gdf.siloCase import gamg_coarsest_cells, mesh_cells
+        t = t.replace("$gamgCoarsestCells", str(gamg_coarsest_cells(mesh_cells(case))))
     open(fv, "w").write(t)
     for key, fn in (("gas", "constant/gasProperties"), ("params", "system/siloParameters")):
         for pat, rep in s.get(key, []):

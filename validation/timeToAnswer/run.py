@@ -187,6 +187,9 @@ OLD_EDITS = [
     ("system/fvSolution", r"^\s*pf \{.*\}\n\s*pfFinal \{.*\}",
      "    pf { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }"),
     ("system/fvSolution", r'^\s*"U\.\*" \{.*\}.*$', "    " + U_OLD),
+    # p_rgh without the mesh's coarsest GAMG level (OpenFOAM's default 10)
+    ("system/fvSolution", r"^\s*p_rgh \{.*\}",
+     "    p_rgh { solver GAMG; smoother DIC; tolerance 1e-8; relTol 0.01; }"),
     ("constant/gasProperties", r"^ForchheimerTolerance\s+.*;", "ForchheimerTolerance 1e-6;"),
     ("constant/gasProperties", r"^minForchheimerIter\s+.*\n", ""),
 ]

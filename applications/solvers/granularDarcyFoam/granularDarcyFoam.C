@@ -129,6 +129,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "faceReconstruct.H"
     #include "checkStartup.H"
+    #include "checkGAMGAgglomeration.H"
     #include "initContinuityErrs.H"
     #include "gasStartup.H"
     #include "CourantNo.H"
