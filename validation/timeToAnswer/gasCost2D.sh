@@ -23,9 +23,21 @@ runs=$top/run/timeToAnswer/gasCost2D
 rm -rf "$runs"; mkdir -p "$runs"
 out=$here/gasCost2D.csv
 variants="none:today Darcy:today Forchheimer:today Darcy:new Forchheimer:new Forchheimer:new3"
+# -instructions: the -template variants once each under valgrind's
+# callgrind, which counts the instructions the run executes (start-up
+# included): a cost that does not move with this machine's speed, which
+# drifts by 10-40 % between 1 s runs. Writes gasCost2D_instructions.csv.
+wrap=""
+if [ "${1:-}" = -instructions ]
+then
+    wrap="valgrind --tool=callgrind --callgrind-out-file=callgrind.out"
+    set -- -template
+    out_ir=$here/gasCost2D_instructions.csv
+    ROUNDS=1
+fi
 if [ "${1:-}" = -template ]
 then
-    out=$here/gasCost2D_template.csv
+    out=${out_ir:-$here/gasCost2D_template.csv}
     variants=""
     for r in $(seq 1 "${ROUNDS:-5}"); do
         variants="$variants none:tmpl$r Darcy:tmpl$r Forchheimer:tmpl$r Darcy:pcg$r Forchheimer:pcg$r"
@@ -36,7 +48,7 @@ tmplPf=$(grep -E '^ *pf(Final)? \{' "$top/etc/siloCase/system/fvSolution")
 tmplP=$(grep -E '^ *p_rgh \{' "$top/etc/siloCase/system/fvSolution")
 # pcg: the template's tolerances with PCG/DIC instead of GAMG (small meshes)
 pcgPf=$(echo "$tmplPf" | sed 's/solver GAMG; smoother DIC;/solver PCG; preconditioner DIC;/; s/ nCellsInCoarsestLevel [^;]*;//')
-echo "name,gasModel,pf,steps,cpu_s,cpu_loop_s,Q_kg_s_m,pf_solves,pf_iterations,picard_mean" > "$out"
+echo "name,gasModel,pf,steps,cpu_s,cpu_loop_s,instructions,Q_kg_s_m,pf_solves,pf_iterations,picard_mean" > "$out"
 for v in $variants
 do
     m=${v%%:*}; pf=${v#*:}
@@ -74,20 +86,23 @@ PY
         printf 'ForchheimerTolerance %s;\nminForchheimerIter 1;\n' $ftol >> constant/gasProperties
     fi
     setFields > log.setFields 2>&1
-    granularDarcyFoam > log.granularDarcyFoam 2>&1
+    $wrap granularDarcyFoam > log.granularDarcyFoam 2> log.stderr
     /usr/bin/python3 - "${m}_$pf" "$m" "$pf" >> "$out" <<'PY'
-import re, sys
+import os, re, sys
 n, m, pf = sys.argv[1:4]
 log = open("log.granularDarcyFoam").read()
 steps = len(re.findall(r"^Time = ", log, flags=re.M))
 ex = [float(x) for x in re.findall(r"ExecutionTime = ([0-9.e+-]+) s", log)]
 cpu, loop = ex[-1], ex[-1] - ex[0]
+ir = ""
+if os.path.exists("callgrind.out"):
+    ir = [l.split()[1] for l in open("callgrind.out") if l.startswith("summary:")][0]
 import glob
 sf = sorted(glob.glob("postProcessing/*/0/steadyFlow.dat"))[0]   # the case's orificeMassFlow
 Q = [l.split()[1] for l in open(sf) if l.startswith("Q ")][0]
 its = [int(x) for x in re.findall(r"Solving for pf,.*No Iterations (\d+)", log)]
 pic = [int(x) for x in re.findall(r"Forchheimer\): ([0-9]+) Picard", log)]
-print(f"{n},{m},{pf},{steps},{cpu:.2f},{loop:.2f},{Q},{len(its)},{sum(its)},{sum(pic)/len(pic) if pic else ''}")
+print(f"{n},{m},{pf},{steps},{cpu:.2f},{loop:.2f},{ir},{Q},{len(its)},{sum(its)},{sum(pic)/len(pic) if pic else ''}")
 PY
     cd "$here" || exit 1
 done
