@@ -64,11 +64,28 @@ series = {}
 for s in settings:
     rs = sorted([r for r in serial if r["series"] == s], key=lambda r: fnum(r, "cells"))
     c = [fnum(r, "cells") for r in rs]
+    if not np.isfinite([fnum(r, "cpuPerStep") for r in rs]).any():
+        continue                  # instruction counts only (below)
     series[s] = (c, [fnum(r, "cpuPerStep") for r in rs])
     e = [fit(c, [fnum(r, k) for r in rs]) for k in
          ("cpuPerStep", "cU", "cpf", "cp_rgh", "cOther", "itU")]
     lines.append(f"| {s} | " + " | ".join(f"{v:.2f}" for v in e) + " |")
 lines.append("")
+# instructions per step (run.py -instructions: callgrind, start-up excluded)
+irs = [s for s in dict.fromkeys(r["series"] for r in serial if fnum(r, "instrPerStep") > 0)]
+if irs:
+    lines += ["Instructions per step (`run.py -instructions`: valgrind's callgrind, "
+              "the run of N steps less the run of N/4; they do not move with the "
+              "machine's speed and do not see memory traffic):", "",
+              "| series | exponent | instructions per cell and step at each level |",
+              "| --- | --- | --- |"]
+    for s in irs:
+        rs = sorted([r for r in serial if r["series"] == s], key=lambda r: fnum(r, "cells"))
+        c = [fnum(r, "cells") for r in rs]
+        y = [fnum(r, "instrPerStep") for r in rs]
+        per = " / ".join(f"{yy/cc:.0f} ({cc:.0f})" for cc, yy in zip(c, y))
+        lines.append(f"| {s} | {fit(c, y):.3f} | {per} |")
+    lines.append("")
 lines += ["| run | cells | CPU/step [s] | U iter./step | pf iter./step | pf solves/step | p_rgh iter./step | CPU/step U [s] | pf [s] | p_rgh [s] | rest [s] | load | Q at the end [g/s] |",
           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 for r in sorted(rows, key=lambda r: (r["settings"], r["ranks"], fnum(r, "cells"))):

@@ -10,6 +10,7 @@ OpenFOAM's profiling on.  For each run: cells, steps, solver CPU per step
 
     validation/scaling/run.py [-settings NAME] [-steps N] [LEVEL ...]
     validation/scaling/run.py -parallel [-settings NAME] LEVEL   # 1 and 2 ranks (simple in z)
+    validation/scaling/run.py -instructions [-settings NAME] LEVEL  # instructions per step (callgrind)
     validation/scaling/run.py -list
 
 LEVEL is dx6 / dx4 / dx3 / dx2 (dx/refine 6/3, 4/2, 3/1.5, 2/1 mm).
@@ -112,7 +113,7 @@ SETTINGS["gamg"] = {"pf": _pfNC("$gamgCoarsestCells", "1e-3"),
 
 KEYS = ["name", "level", "settings", "ranks", "cells", "steps", "deltaT", "CoMax",
         "cpu", "cpuPerStep", "clockPerStep", "wall", "load", "Q", "itU", "itp_rgh", "itpf", "pfSolves",
-        "tU", "tp_rgh", "tpf", "talpha", "tOther"]
+        "tU", "tp_rgh", "tpf", "talpha", "tOther", "instrPerStep"]
 
 
 def sh(cmd, cwd, log):
@@ -237,6 +238,42 @@ def merge(rows):
             w.writerow(r)
 
 
+CALLGRIND = ["valgrind", "--tool=callgrind", "--callgrind-out-file=callgrind.out"]
+
+
+def instructions(case):
+    """Instructions the run executed (callgrind's summary)."""
+    for line in open(os.path.join(case, "callgrind.out")):
+        if line.startswith("summary:"):
+            return int(line.split()[1])
+    return None
+
+
+def run_instructions(level, settings, steps, tag=""):
+    """Instructions per time step, start-up excluded: the run of `steps`
+    steps less the run of steps/4, both under valgrind's callgrind (about
+    50 times slower). Unlike the CPU time, it does not move with this
+    machine's speed; it does not see the memory traffic either."""
+    name = f"{level}-{settings}-ir" + tag
+    counts = {}
+    for n in (steps//4, steps):
+        case = os.path.join(RUN, name + ("" if n == steps else "-short"))
+        setup(case, level, settings, n)
+        rc = sh(CALLGRIND + ["granularDarcyFoam"], case, "log.granularDarcyFoam")
+        if rc:
+            print(f"{name}: solver exit {rc}", flush=True)
+            return
+        counts[n] = instructions(case)
+    row = dict(name=name, level=level, settings=settings, ranks=1,
+               deltaT=2e-4*LEVELS[level][1], load=f"{os.getloadavg()[0]:.1f}")
+    parse(case, row)
+    row["instrPerStep"] = (counts[steps] - counts[steps//4])//(steps - steps//4)
+    for k in ("cpu", "cpuPerStep", "clockPerStep", "tU", "tp_rgh", "tpf", "talpha", "tOther"):
+        row[k] = ""        # callgrind's times are not the solver's
+    print(row, flush=True)
+    merge([row])
+
+
 def run(level, settings, steps, ranks=1, tag=""):
     name = f"{level}-{settings}" + (f"-np{ranks}" if ranks > 1 else "") + tag
     case = os.path.join(RUN, name)
@@ -282,9 +319,13 @@ def main(argv):
             ranks = [1, 2]
         elif a == "-tag":
             tag = argv.pop(0)
+        elif a == "-instructions":
+            ranks = []
         else:
             sys.exit(f"unknown option {a}")
     for level in argv or list(LEVELS):
+        if not ranks:
+            run_instructions(level, settings, steps, tag)
         for n in ranks:
             run(level, settings, steps, n, tag)
 
