@@ -82,6 +82,12 @@ Description
     Word options are Enums (solverOptions.H): a bad value stops with the
     file, the keyword, the value and the valid choices.
 
+    The GAMG solves (pf, U, p_rgh) share one agglomeration, OpenFOAM's one
+    per mesh, made by the first of them: entries of system/fvSolution that
+    ask for different ones (nCellsInCoarsestLevel, agglomerator,
+    mergeLevels, processorAgglomerator) get a warning at start-up
+    (checkGAMGAgglomeration.H).
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
