@@ -124,7 +124,9 @@ for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
                    ("npred-n3-b1.8-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^3), b 1.8, axi dx 1 mm"),
                    ("npred-n1.5-b1.1-row1-q12", "Macdonald, phi_eq = phib/(1 + (b I)^1.5), b 1.1, axi dx 1 mm"),
                    ("kpred-K2-b0.93-row1-q12", "Macdonald, K 2, b 0.93, axi dx 1 mm"),
-                   ("nl2b1.1-row1-q12-dx1", "Macdonald, l 2 mm, b 1.1, axi dx 1 mm")):
+                   ("nl2b1.1-row1-q12-dx1", "Macdonald, l 2 mm, b 1.1, axi dx 1 mm"),
+                   ("wperm0.8-row1-q12", "Macdonald, the gas sees 0.8 of the dilation, axi dx 1 mm"),
+                   ("wperm0.6-row1-q12", "Macdonald, the gas sees 0.6 of the dilation, axi dx 1 mm")):
     s = axis_slopes(os.path.join(runs, name))
     if not s:
         continue

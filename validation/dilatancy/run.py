@@ -43,6 +43,9 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            L/min on the axi dx 2 and 0.5 mm meshes
   nbev   : Beverloo D 15 and 20 mm (top open) for n 1 / 1.5 / 2 at their
            calibrated b, Macdonald's constants
+  wperm  : diagnosis: the gas sees a share w 0.6 / 0.8 of the dilation
+           (permeabilityDilation), row 1 axi open / closed / 6 / 12 / 24 L/min
+  wpermrows: the same on rows 2-5 and row 1 3D at 12 L/min, w WPERM (0.8)
   n15    : n 1.5: the open top at b 0.9, 1.0, 1.1; at b N15B the closed top,
            6 / 12 / 24 L/min, rows 2-5, row 1 in 3D, d 190 and 1129 um
   kcal   : b recalibrated on the open top for K = 1 and 2
@@ -338,6 +341,26 @@ if "bulkperm" in want:
                          row="row1", qlpm=q, top_bc=tb,
                          coeffs=dict(b=0.7, localPermeability="no"), perm=MACDONALD,
                          endTime=0.3, args=("-dx", str(dx))))
+if "wperm" in want:
+    # diagnosis: the gas sees only a share w of the dilation
+    # (permeabilityDilation: the permeability of phib - w (phib - phi)),
+    # b 0.7, row 1 axi dx 1 mm: open top, closed top, 6, 12, 24 L/min at
+    # w 0.6 and 0.8 (w 1 is the default model, w 0 the bulkperm runs)
+    for w in (0.6, 0.8):
+        for tag, q, tb in (("open", 0, "open"), ("closed", 0, "inject"), ("q6", 6, "inject"),
+                           ("q12", 12, "inject"), ("q24", 24, "inject")):
+            jobs.append(dict(name=f"wperm{w:g}-row1-{tag}", row="row1", qlpm=q,
+                             top_bc=tb, coeffs=dict(b=0.7, permeabilityDilation=w),
+                             perm=MACDONALD, endTime=0.3))
+if "wpermrows" in want:
+    # the same on the other rows at 12 L/min (default tutorial meshes), w WPERM
+    w = float(os.environ.get("WPERM", "0.8"))
+    for r in ("row2", "row3", "row4", "row5", "row1-3D"):
+        jobs.append(dict(name=f"wperm{w:g}-{r}-q12", row=r, qlpm=12,
+                         coeffs=dict(b=0.7, permeabilityDilation=w), perm=MACDONALD,
+                         endTime=0.3))
+
+
 def n_calibration(n, bs):
     """The open top of row 1 (axi dx 1 mm) for phi_eq = phib/(1 + (b I)^n)
     at each b of bs: the calibration of b for that n"""

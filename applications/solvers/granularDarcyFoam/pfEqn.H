@@ -23,7 +23,8 @@ if (gasCoupled)
             scalar aCell = aBed, bCell = bBed;
             if (dilatant && dilatancy->localPermeability())
             {
-                const scalar phiC = packingPtr()[celli];
+                const scalar phiC =
+                    dilatancy->permeabilityPacking(packingPtr()[celli]);
                 aCell = drag->a(phiC);
                 bCell = forchheimer ? drag->b(phiC) : 0;
             }

@@ -139,6 +139,11 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
         os  << "    permeability of the bulk packing phib (localPermeability no)"
             << nl;
     }
+    else if (permeabilityDilation_ < 1)
+    {
+        os  << "    permeability of phib - " << permeabilityDilation_
+            << " (phib - phi) (permeabilityDilation, a diagnosis)" << nl;
+    }
     if (nonlocalLength_ > 0)
     {
         os  << "    I of the rate law filtered over nonlocalLength "

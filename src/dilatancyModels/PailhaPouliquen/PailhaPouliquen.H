@@ -75,6 +75,7 @@ Usage
         nonlocalLength | length l [m] of the Helmholtz filter I_l - l^2 lap(I_l) = min(I, I_sat) whose I_l the rate law uses (0: the local I); needs the solver Inonlocal in system/fvSolution | no | 0
         poreGasSource | the dilation is the source of the pore-pressure equation (no: only to study its effect) | no | yes
         localPermeability | the Ergun permeability is that of the local packing (no: of phib; only to study its effect) | no | yes
+        permeabilityDilation | share w of the dilation the gas sees: permeability of phib - w (phib - phi), in [0, 1] (a diagnosis, not a literature value) | no | 1
     \endtable
 
     With nonlocalLength > 0 the dilation near the orifice rim, where the

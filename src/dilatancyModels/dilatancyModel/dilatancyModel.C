@@ -46,6 +46,7 @@ Foam::dilatancyModel::dilatancyModel
     relaxationTime_(0),
     poreGasSource_(true),
     localPermeability_(true),
+    permeabilityDilation_(1),
     nonlocalLength_(0)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
@@ -61,6 +62,9 @@ Foam::dilatancyModel::dilatancyModel
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
     localPermeability_ =
         coeffs_.getOrDefault<bool>("localPermeability", true);
+    permeabilityDilation_ = checkedEntries::getOrDefault(coeffs_,
+        "permeabilityDilation", dimless, 1,
+        checkedEntries::range{0, 1, false, false}).value();
     nonlocalLength_ = checkedEntries::getOrDefault(coeffs_,
         "nonlocalLength", dimLength, 0,
         checkedEntries::nonNegative()).value();
@@ -69,6 +73,16 @@ Foam::dilatancyModel::dilatancyModel
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::dilatancyModel::permeabilityPacking(const scalar phi) const
+{
+    if (!localPermeability_)
+    {
+        return phib_;
+    }
+    return phib_ - permeabilityDilation_*(phib_ - phi);
+}
+
 
 Foam::scalar Foam::dilatancyModel::packing
 (

@@ -112,6 +112,9 @@ protected:
         //- Does the gas see the local packing (kappa(phi)) or the bulk one?
         bool localPermeability_;
 
+        //- Share of the dilation the gas sees (permeabilityDilation)
+        scalar permeabilityDilation_;
+
         //- Length of the grain-scale (Helmholtz) filter of the inertial
         //  number of the rate law [m]; 0: local (no filter)
         scalar nonlocalLength_;
@@ -189,6 +192,14 @@ public:
             //  (localPermeability, default yes; no: of the bulk packing
             //  phib, only to study what the dilation does to the gas)
             bool localPermeability() const { return localPermeability_; }
+
+            //- The packing whose Ergun permeability the gas sees in a cell
+            //  of packing phi: phib - w (phib - phi), w =
+            //  permeabilityDilation in [0, 1] (default 1: the local
+            //  packing; 0: phib, as localPermeability no). A diagnosis of
+            //  how much of the dilation the gas must see, not a model
+            //  coefficient from the literature
+            scalar permeabilityPacking(const scalar phi) const;
 
             //- Length of the filter of I in the rate law (nonlocalLength,
             //  default 0 m: the local I)
@@ -280,7 +291,8 @@ public:
             (
                 {
                     "dilatationRelaxationTime", "poreGasSource",
-                    "localPermeability", "nonlocalLength"
+                    "localPermeability", "permeabilityDilation",
+                    "nonlocalLength"
                 }
             );
         }

@@ -189,6 +189,16 @@ int main()
             !dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
                 " PailhaPouliquenCoeffs { localPermeability no; }"), phib)
                 ->localPermeability(), "yes");
+        close("permeabilityDilation defaults to 1: the gas sees phi",
+            local->permeabilityPacking(0.45), 0.45, 1e-15);
+        close("permeabilityDilation 0.6: the gas sees phib - 0.6 (phib - phi)",
+            dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { permeabilityDilation 0.6; }"), phib)
+                ->permeabilityPacking(0.45), 0.6 - 0.6*0.15, 1e-15);
+        close("localPermeability no: the gas sees phib",
+            dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { localPermeability no; }"), phib)
+                ->permeabilityPacking(0.45), 0.6, 0);
         close("l = 0: the rate law's I is I itself",
             max(mag(local->rateLawI(I)().primitiveField()
               - I.primitiveField())), 0, 0);
@@ -245,6 +255,10 @@ int main()
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { n 5; }"), phib); },
         {"'n'", "[0.5, 4]"});
+    expectFatal("permeabilityDilation outside [0, 1] names it and its range",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { permeabilityDilation 1.5; }"), phib); },
+        {"'permeabilityDilation'", "[0, 1]"});
     expectFatal("negative nonlocalLength names it",
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { nonlocalLength -1e-3; }"), phib); },
