@@ -98,9 +98,9 @@ SETTINGS.update({
 # GAMG solve (pf's, in the first time step): p_rgh's multigrid gets pf's
 # coarsest level too, so these settings move the p_rgh solve as well.
 def _pfNC(n, final_tol="1e-4"):
-    o = f"solver GAMG; smoother DIC; nCellsInCoarsestLevel {n};"
-    return (f"pf {{ {o} tolerance 1e-10; relTol 0.2; }}\n"
-            f"    pfFinal {{ {o} tolerance {final_tol}; relTol 1e-3; }}")
+    nc = f" nCellsInCoarsestLevel {n};"
+    return _pf(nc, rel="0.2", final=f"solver GAMG; smoother DIC; tolerance {final_tol}; "
+                                    f"relTol 1e-3;{nc}")
 
 
 SETTINGS.update({f"tmplNC{n}": {"pf": _pfNC(n)} for n in (10, 25, 50, 100, 250, 500)})

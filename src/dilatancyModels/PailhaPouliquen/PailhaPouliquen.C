@@ -134,7 +134,7 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
     os  << ", phiMin " << phiMin_
         << ", phiMax " << phiMax_ << ", tanPsiMax " << tanPsiMax_
         << ", phib " << phib_ << nl;
-    if (!localPermeability_)
+    if (!localPermeability())
     {
         os  << "    permeability of the bulk packing phib (localPermeability no)"
             << nl;

@@ -45,7 +45,6 @@ Foam::dilatancyModel::dilatancyModel
     phib_(phib),
     relaxationTime_(0),
     poreGasSource_(true),
-    localPermeability_(true),
     permeabilityDilation_(1),
     nonlocalLength_(0)
 {
@@ -60,11 +59,22 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
-    localPermeability_ =
-        coeffs_.getOrDefault<bool>("localPermeability", true);
     permeabilityDilation_ = checkedEntries::getOrDefault(coeffs_,
         "permeabilityDilation", dimless, 1,
         checkedEntries::range{0, 1, false, false}).value();
+    // localPermeability no: the gas sees none of the dilation (w = 0)
+    if (!coeffs_.getOrDefault<bool>("localPermeability", true))
+    {
+        if (coeffs_.found("permeabilityDilation"))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "'localPermeability no' and 'permeabilityDilation' in "
+                << coeffs_.name() << " both set the packing the gas sees"
+                << " ('localPermeability no' is 'permeabilityDilation 0'):"
+                << " give one of them" << exit(FatalIOError);
+        }
+        permeabilityDilation_ = 0;
+    }
     nonlocalLength_ = checkedEntries::getOrDefault(coeffs_,
         "nonlocalLength", dimLength, 0,
         checkedEntries::nonNegative()).value();
@@ -76,10 +86,6 @@ Foam::dilatancyModel::dilatancyModel
 
 Foam::scalar Foam::dilatancyModel::permeabilityPacking(const scalar phi) const
 {
-    if (!localPermeability_)
-    {
-        return phib_;
-    }
     return phib_ - permeabilityDilation_*(phib_ - phi);
 }
 

@@ -109,10 +109,8 @@ protected:
         //- Is the dilation the source of the pore-pressure equation?
         bool poreGasSource_;
 
-        //- Does the gas see the local packing (kappa(phi)) or the bulk one?
-        bool localPermeability_;
-
-        //- Share of the dilation the gas sees (permeabilityDilation)
+        //- Share of the dilation the gas sees (permeabilityDilation; 0
+        //  with localPermeability no)
         scalar permeabilityDilation_;
 
         //- Length of the grain-scale (Helmholtz) filter of the inertial
@@ -188,15 +186,19 @@ public:
             //  (poreGasSource, default yes; no only to study its effect)
             bool poreGasSource() const { return poreGasSource_; }
 
-            //- Is the bed's permeability that of the local packing phi
-            //  (localPermeability, default yes; no: of the bulk packing
-            //  phib, only to study what the dilation does to the gas)
-            bool localPermeability() const { return localPermeability_; }
+            //- Does the gas see the local packing at all? (no with
+            //  localPermeability no, i.e. permeabilityDilation 0: the bulk
+            //  packing phib, only to study what the dilation does to the
+            //  gas)
+            bool localPermeability() const
+            {
+                return permeabilityDilation_ > 0;
+            }
 
             //- The packing whose Ergun permeability the gas sees in a cell
             //  of packing phi: phib - w (phib - phi), w =
             //  permeabilityDilation in [0, 1] (default 1: the local
-            //  packing; 0: phib, as localPermeability no). A diagnosis of
+            //  packing; 0: phib, = localPermeability no). A diagnosis of
             //  how much of the dilation the gas must see, not a model
             //  coefficient from the literature
             scalar permeabilityPacking(const scalar phi) const;

@@ -259,6 +259,11 @@ int main()
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { permeabilityDilation 1.5; }"), phib); },
         {"'permeabilityDilation'", "[0, 1]"});
+    expectFatal("localPermeability no with permeabilityDilation names both",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { localPermeability no;"
+            " permeabilityDilation 0.5; }"), phib); },
+        {"'localPermeability no'", "'permeabilityDilation'"});
     expectFatal("negative nonlocalLength names it",
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { nonlocalLength -1e-3; }"), phib); },
