@@ -60,6 +60,12 @@ Mesh
                         axisymmetric wedge about z (cylinder with bottom
                         disk, blockMesh)                   [3]
   -thickness <mm>       2D slice thickness (y)             [dx]
+  -outlet <mm>          -dim axi: an open column of the orifice's diameter
+                        and this depth below the orifice; its side and
+                        bottom are the patch orifice (open to the room),
+                        the orifice plane is interior, so the grains fall
+                        out through it and the gas leaves through the
+                        falling jet                        [0: none]
   -tet                  gmsh: tetrahedra (OpenCASCADE, true round/curved
                         orifice edges) instead of extruded hexahedra
   -frontAndBack         3D box, blockMesh: the y = +-T/2 walls become their
@@ -106,7 +112,7 @@ OPTS = {  # name: (type, default)
     "D": (float, 10.0), "W": (float, None), "zo": (float, 20.0),
     "dx": (float, 3.0), "refine": (float, None), "ratio": (float, 1.2),
     "mesher": (str, "gmsh"), "dim": (str, "3"), "thickness": (float, None),
-    "case": (str, "."),
+    "outlet": (float, 0.0), "case": (str, "."),
 }
 FLAGS = ("tet", "noCheck", "frontAndBack")
 
@@ -177,6 +183,9 @@ def validate(p):
         p["mesher"] = "blockMesh"
     if p["thickness"] is not None and dim != "2":
         raise ParamError("-thickness is for -dim 2 only")
+    if p["outlet"] < 0:
+        raise ParamError("-outlet %g: valid range >= 0 (0: none)"
+                         % p["outlet"])
 
     if p["W"] is None:
         p["W"] = (T if not cyl else D) if p["type"] == "slot" else D
@@ -237,8 +246,12 @@ def validate(p):
     if p["frontAndBack"] and not (p["mesher"] == "blockMesh" and dim == "3"):
         raise ParamError("-frontAndBack needs a 3D box meshed with "
                          "-mesher blockMesh")
-    if p["dx"] > D and p["refine"] == p["dx"] / 2.0:
-        pass
+    if p["outlet"] > 0:
+        if p["tet"] or (p["orifice"] == "lateral" and p["type"] == "disk"
+                        and dim == "3"):
+            raise ParamError("-outlet: not for -tet meshes or lateral disks "
+                             "(their orifice faces are not planar); valid "
+                             "with bottom orifices and lateral slots")
     return p
 
 
@@ -326,10 +339,15 @@ def axes_box(p):
         X.add(-L / 2, -D / 2, s[::-1])
         X.add(-D / 2, D / 2, uniform_sizes(D, rf))
         X.add(D / 2, L / 2, s)
+        if p["outlet"] > 0:
+            Z.add(-p["outlet"], 0, graded_sizes(p["outlet"], rf, dx, r)[::-1])
         Z.add(0, H, graded_sizes(H, rf, dx, r))
     else:
         zo = p["zo"]
         X.add(-L / 2, L / 2, graded_sizes(L, rf, dx, r)[::-1])
+        if p["outlet"] > 0:
+            X.add(L / 2, L / 2 + p["outlet"],
+                  graded_sizes(p["outlet"], rf, dx, r))
         if zo > 0:
             Z.add(0, zo, graded_sizes(zo, rf, dx, r)[::-1])
         Z.add(zo, zo + D, uniform_sizes(D, rf))
@@ -363,6 +381,9 @@ def block_mesh_dict(p):
         X, Z = Axis(), Axis()
         X.add(0, D / 2, uniform_sizes(D / 2, rf))
         X.add(D / 2, R, graded_sizes(R - D / 2, rf, dx, r))
+        if p["outlet"] > 0:
+            Z.add(-p["outlet"], 0,
+                  graded_sizes(p["outlet"], rf, dx, r)[::-1])
         Z.add(0, H, graded_sizes(H, rf, dx, r))
         xr = X.blockruns()
         yr = [(-1, 1, 1, 1.0)]
@@ -394,9 +415,36 @@ def block_mesh_dict(p):
                            "top": [], "front": [], "back": []}
     L, T = p["L"], p["T"]
     W, zo = p["W"], p["zo"]
+    # the outlet column (siloMesh -outlet): beyond the silo (z < 0 below a
+    # bottom orifice, x > L/2 beside a lateral one) only the blocks in
+    # front of the orifice exist
+    out = p["outlet"] > 0
+    lat = p["orifice"] == "lateral"
+    xc = [0.5 * (xs[i] + xs[i + 1]) for i in range(len(xr))]
+    yc = [0.5 * (ys[j] + ys[j + 1]) for j in range(len(yr))]
+    zc = [0.5 * (zs[k] + zs[k + 1]) for k in range(len(zr))]
+
+    def column(i, j, k):
+        """block (i, j, k) lies in the outlet column, outside the silo"""
+        return out and (xc[i] > p["L"] / 2 if lat else zc[k] < 0)
+
+    def exists(i, j, k):
+        if not (0 <= i < len(xr) and 0 <= j < len(yr) and 0 <= k < len(zr)):
+            return False
+        if not column(i, j, k):
+            return True
+        if dim == "axi":
+            return xc[i] < D / 2
+        across = dim == "2" or abs(yc[j]) < W / 2
+        if lat:
+            return across and zo < zc[k] < zo + D
+        return across and abs(xc[i]) < D / 2
+
     for k in range(len(zr)):
         for j in range(len(yr)):
             for i in range(len(xr)):
+                if not exists(i, j, k):
+                    continue
                 h = [v(i, j, k), v(i + 1, j, k), v(i + 1, j + 1, k),
                      v(i, j + 1, k), v(i, j, k + 1), v(i + 1, j, k + 1),
                      v(i + 1, j + 1, k + 1), v(i, j + 1, k + 1)]
@@ -404,29 +452,30 @@ def block_mesh_dict(p):
                 g = (xr[i][3], yr[j][3], zr[k][3])
                 blocks.append("hex (%s) (%d %d %d) simpleGrading (%.10g %.10g"
                               " %.10g)" % ((" ".join(map(str, h)),) + n + g))
-                xm = 0.5 * (xs[i] + xs[i + 1])
-                ym = 0.5 * (ys[j] + ys[j + 1])
-                zm = 0.5 * (zs[k] + zs[k + 1])
+                xm, ym, zm = xc[i], yc[j], zc[k]
+                incol = column(i, j, k)
                 faces = []
-                if i == 0:
+                if not exists(i - 1, j, k):
                     faces.append(("x0", (h[0], h[4], h[7], h[3])))
-                if i == len(xr) - 1:
+                if not exists(i + 1, j, k):
                     faces.append(("x1", (h[1], h[2], h[6], h[5])))
-                if j == 0:
+                if not exists(i, j - 1, k):
                     faces.append(("y0", (h[0], h[1], h[5], h[4])))
-                if j == len(yr) - 1:
+                if not exists(i, j + 1, k):
                     faces.append(("y1", (h[3], h[7], h[6], h[2])))
-                if k == 0:
+                if not exists(i, j, k - 1):
                     faces.append(("z0", (h[0], h[3], h[2], h[1])))
-                if k == len(zr) - 1:
+                if not exists(i, j, k + 1):
                     faces.append(("z1", (h[4], h[5], h[6], h[7])))
                 for side, f in faces:
                     if len(set(f)) < 3:
                         continue      # collapsed face on the wedge axis
-                    if side == "z1":
-                        name = "top"
-                    elif dim in ("2", "axi") and side in ("y0", "y1"):
+                    if dim in ("2", "axi") and side in ("y0", "y1"):
                         name = "front" if side == "y0" else "back"
+                    elif incol:
+                        name = "orifice"     # the outlet column's sides, end
+                    elif side == "z1":
+                        name = "top"
                     elif p["frontAndBack"] and side in ("y0", "y1"):
                         name = "frontAndBack"
                     elif p["orifice"] == "bottom" and side == "z0":
@@ -776,10 +825,39 @@ def geo_hex(p):
         s.append("EndFor")
         cur = "nst()"
     big = 2 * max(L, T, p["H"])
+    hout = p["outlet"]
+    if hout > 0:
+        # the outlet column: the orifice's own faces extruded out of the
+        # silo (down below a bottom orifice, along +x beside a lateral
+        # slot), so the orifice plane becomes interior
+        sz = graded_sizes(hout, rf, dx, r)
+        if p["orifice"] == "bottom":
+            if p["type"] == "disk":
+                s.append("of() = {si};")
+            else:
+                s.append("of() = Surface In BoundingBox{%.9g, %.9g, %.9g, "
+                         "%.9g, %.9g, %.9g};" % (-D / 2 - e, -W / 2 - e, -e,
+                                                 D / 2 + e, W / 2 + e, e))
+            s.append("For i In {0:#of()-1}")
+            s.append("  ex() = Extrude{0, 0, %.12g}{Surface{of(i)}; %s; "
+                     "Recombine;};" % (-hout, layers(sz)))
+            s.append("EndFor")
+        else:
+            zo = p["zo"]
+            xmin0 = math.sqrt((L / 2) ** 2 - (W / 2) ** 2) - e if cyl \
+                else L / 2 - e
+            m0 = 0.01 * W + e
+            s.append("of() = Surface In BoundingBox{%.9g, %.9g, %.9g, %.9g, "
+                     "%.9g, %.9g};" % (xmin0, -W / 2 - m0, p["zo"] - e, big,
+                                       W / 2 + m0, zo + D + e))
+            s.append("For i In {0:#of()-1}")
+            s.append("  ex() = Extrude{%.12g, 0, 0}{Surface{of(i)}; %s; "
+                     "Recombine;};" % (hout, layers(sz)))
+            s.append("EndFor")
     if p["orifice"] == "bottom":
         hx = D / 2 * (1.1 if p["type"] == "disk" else 1.0)
         hy = D / 2 * 1.1 if p["type"] == "disk" else W / 2
-        ob = (-hx - e, -hy - e, -e, hx + e, hy + e, e)
+        ob = (-hx - e, -hy - e, -hout - e, hx + e, hy + e, e)
     else:
         zo = p["zo"]
         if cyl and p["type"] == "disk":
@@ -991,14 +1069,18 @@ def orifice_area(case):
 
 
 def analytic_orifice_area(p):
-    """Analytic orifice area [mm^2] (wedge: of the 5-degree wedge)."""
-    D, W = p["D"], p["W"]
+    """Analytic area [mm^2] of the orifice patch (wedge: of the 5-degree
+    wedge; with -outlet: the outlet column's sides and end)."""
+    D, W, h = p["D"], p["W"], p["outlet"]
     if p["dim"] == "axi":
         a = math.radians(2.5)
-        return (D / 2) ** 2 * math.sin(a) * math.cos(a)
+        return (D / 2) ** 2 * math.sin(a) * math.cos(a) \
+            + 2 * D / 2 * math.sin(a) * h
     if p["dim"] == "2":
-        return D * p["T"]
-    return math.pi * D * D / 4 if p["type"] == "disk" else D * W
+        return (D + 2 * h) * p["T"]
+    if p["type"] == "disk":
+        return math.pi * D * D / 4 + math.pi * D * h
+    return D * W + 2 * (D + W) * h
 
 
 def check_report(text):
@@ -1107,8 +1189,9 @@ def main(argv=None):
     print("  max aspect ratio %.1f" % g["aspect"])
     print("  total volume     %.6g m^3" % g["volume"])
     if a is not None:
-        print("  orifice area     %.6g mm^2 (analytic %.6g, %+.3f %%)"
-              % (a * 1e6, aa, 100.0 * (a * 1e6 - aa) / aa))
+        print("  orifice area     %.6g mm^2 (analytic %.6g, %+.3f %%)%s"
+              % (a * 1e6, aa, 100.0 * (a * 1e6 - aa) / aa,
+                 " (outlet column)" if p["outlet"] > 0 else ""))
     print("  time             %.1f s mesh, %.1f s with checkMesh"
           % (tmesh, tall))
     if rc != 0 or not g["ok"]:

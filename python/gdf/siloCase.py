@@ -33,6 +33,7 @@ system/siloParameters, which every dictionary #includes.  Then run
 
 Geometry and mesh: siloMesh's options, in mm
   -shape -L -T -H -orifice -type -D -W -zo -dx -refine -ratio -mesher
+  -outlet
   -tet -frontAndBack -noCheck           (see siloMesh -help)
 Model variant
   -variant 3D|axi|2D|quasi2D   full 3D, 5-degree wedge, planar slice, or
@@ -76,7 +77,7 @@ Example (cylinder L 80 mm, lateral disk D 15 mm at 30 mm, 12 L/min):
 
 # siloMesh options that siloCase passes on (value options, flags)
 MESH_OPTS = ("shape", "L", "T", "H", "orifice", "type", "D", "W", "zo", "dx",
-             "refine", "ratio", "mesher")
+             "refine", "ratio", "mesher", "outlet")
 MESH_FLAGS = ("tet", "frontAndBack", "noCheck")
 CASE_FLAGS = ("clean",)
 CASE_OPTS = {  # name: (type, default)

@@ -46,6 +46,11 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   wperm  : diagnosis: the gas sees a share w 0.6 / 0.8 of the dilation
            (permeabilityDilation), row 1 axi open / closed / 6 / 12 / 24 L/min
   wpermrows: the same on rows 2-5 and row 1 3D at 12 L/min, w WPERM (0.8)
+  outlet : the falling jet below the orifice (siloMesh -outlet OUTLET mm,
+           default 10): row 1 axi open / closed / 6 / 12 / 24 L/min at b
+           OUTLETB (0.7); outletmesh: open, 12, 24 L/min on dx 2, 0.5 mm;
+           outletrows: rows 3-5 and row 1 3D at 12 L/min and open top;
+           outletmore: d 190 / 1129 um, Beverloo D 15 / 20, depth 5 / 20
   n15    : n 1.5: the open top at b 0.9, 1.0, 1.1; at b N15B the closed top,
            6 / 12 / 24 L/min, rows 2-5, row 1 in 3D, d 190 and 1129 um
   kcal   : b recalibrated on the open top for K = 1 and 2
@@ -499,6 +504,58 @@ if "nbev" in want:
             jobs.append(dict(name=f"nbev-n{n:g}-b{b:g}-D{D}", row="row1", qlpm=0,
                              top_bc="open", coeffs=dict(b=b, n=n), perm=MACDONALD,
                              endTime=0.16 if D < 20 else 0.24, args=("-D", str(D))))
+if "outlet" in want or "outletmesh" in want:
+    # the falling jet below the orifice (siloMesh -outlet: an open column
+    # of the orifice's diameter and depth OUTLET mm, default D; the orifice
+    # plane is interior, so the grains' pressure and the gas pressure there
+    # come out of the flow instead of being held at 0), b OUTLETB (0.7),
+    # Macdonald's constants, row 1 axi
+    depth = os.environ.get("OUTLET", "10")
+    ob = float(os.environ.get("OUTLETB", "0.7"))
+    pts = [("open", 0, "open"), ("closed", 0, "inject"), ("q6", 6, "inject"),
+           ("q12", 12, "inject"), ("q24", 24, "inject")]
+    if "outlet" in want:
+        for tag, q, tb in pts:
+            jobs.append(dict(name=f"outlet{depth}-b{ob:g}-row1-{tag}", row="row1", qlpm=q,
+                             top_bc=tb, coeffs=dict(b=ob), perm=MACDONALD, endTime=0.3,
+                             args=("-outlet", depth)))
+    if "outletmesh" in want:
+        for dx in (2, 0.5):
+            for tag, q, tb in (pts[0], pts[3], pts[4]):
+                jobs.append(dict(name=f"outlet{depth}-b{ob:g}-row1-{tag}-dx{dx:g}", row="row1",
+                                 qlpm=q, top_bc=tb, coeffs=dict(b=ob), perm=MACDONALD,
+                                 endTime=0.3, args=("-outlet", depth, "-dx", str(dx))))
+if "outletrows" in want or "outletmore" in want:
+    # the outlet column (OUTLET mm) on the other silos at 12 L/min, default
+    # tutorial meshes, b OUTLETB; row 2's lateral disk (a staircase of wall
+    # faces) cannot carry one
+    depth = os.environ.get("OUTLET", "10")
+    ob = float(os.environ.get("OUTLETB", "0.7"))
+    if "outletrows" in want:
+        for r in ("row3", "row4", "row5", "row1-3D"):
+            jobs.append(dict(name=f"outlet{depth}-b{ob:g}-{r}-q12", row=r, qlpm=12,
+                             coeffs=dict(b=ob), perm=MACDONALD, endTime=0.3,
+                             args=("-outlet", depth)))
+        for r in ("row3", "row4", "row5", "row1-3D"):
+            jobs.append(dict(name=f"outlet{depth}-b{ob:g}-{r}-open", row=r, qlpm=0,
+                             top_bc="open", coeffs=dict(b=ob), perm=MACDONALD,
+                             endTime=0.4, args=("-outlet", depth)))
+    if "outletmore" in want:
+        # the grain sizes, Beverloo (D 15, 20 mm, open top), the column's
+        # depth (5, 20 mm at 12 L/min), row 1 axi
+        for tag, dd in (("d190", 190e-6), ("d1129", 1129e-6)):
+            jobs.append(dict(name=f"outlet{depth}-b{ob:g}-row1-{tag}-q12", row="row1",
+                             qlpm=12, d=dd, coeffs=dict(b=ob), perm=MACDONALD,
+                             endTime=0.3, args=("-outlet", depth)))
+        for D in (15, 20):
+            jobs.append(dict(name=f"outlet{depth}-b{ob:g}-bev-D{D}", row="row1", qlpm=0,
+                             top_bc="open", coeffs=dict(b=ob), perm=MACDONALD,
+                             endTime=0.16 if D < 20 else 0.24,
+                             args=("-outlet", depth, "-D", str(D))))
+        for h in (5, 20):
+            jobs.append(dict(name=f"outlet{h}-b{ob:g}-row1-q12", row="row1", qlpm=12,
+                             coeffs=dict(b=ob), perm=MACDONALD, endTime=0.3,
+                             args=("-outlet", str(h))))
 only = os.environ.get("ONLY")       # comma-separated run names
 if only:
     jobs = [j for j in jobs if j["name"] in only.split(",")]
