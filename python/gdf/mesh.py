@@ -1051,6 +1051,9 @@ def fix_boundary(case, p):
         t = types.get(name, "patch")
         grp = "" if t == "patch" else \
             "        inGroups        1(%s);\n" % t
+        if name == "orifice" and p["outlet"] > 0:
+            # the solver's orifice-area check knows the column by its group
+            grp = "        inGroups        1(outletColumn);\n"
         out.append("    %s\n    {\n        type            %s;\n%s"
                    "        nFaces          %d;\n        startFace       %d;"
                    "\n    }" % (name, t, grp, nf, sf))

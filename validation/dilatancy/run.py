@@ -51,6 +51,11 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            OUTLETB (0.7); outletmesh: open, 12, 24 L/min on dx 2, 0.5 mm;
            outletrows: rows 3-5 and row 1 3D at 12 L/min and open top;
            outletmore: d 190 / 1129 um, Beverloo D 15 / 20, depth 5 / 20
+  tension: grains that cannot carry tension (tensionViscosity ZETA, 0.1 Pa
+           s) with the outlet column: open / 12 / 24 L/min on TENSIONDX
+           (2,1,0.5) mm, b OUTLETB (0.54); tensionrows: rows 3-5 and row 1
+           3D at 12 L/min and open top, d 190 / 1129 um, Beverloo D 15 /
+           20, the closed top and 6 L/min
   n15    : n 1.5: the open top at b 0.9, 1.0, 1.1; at b N15B the closed top,
            6 / 12 / 24 L/min, rows 2-5, row 1 in 3D, d 190 and 1129 um
   kcal   : b recalibrated on the open top for K = 1 and 2
@@ -556,6 +561,43 @@ if "outletrows" in want or "outletmore" in want:
             jobs.append(dict(name=f"outlet{h}-b{ob:g}-row1-q12", row="row1", qlpm=12,
                              coeffs=dict(b=ob), perm=MACDONALD, endTime=0.3,
                              args=("-outlet", str(h))))
+if "tension" in want:
+    # grains that cannot carry tension (tensionViscosity zeta, ZETA Pa s,
+    # default 0.1), with the outlet column (OUTLET mm) and b OUTLETB:
+    # row 1 axi open / 12 / 24 L/min on dx 2, 1, 0.5 mm (TENSIONDX)
+    depth = os.environ.get("OUTLET", "10")
+    ob = float(os.environ.get("OUTLETB", "0.54"))
+    z = float(os.environ.get("ZETA", "0.1"))
+    for dx in os.environ.get("TENSIONDX", "2,1,0.5").split(","):
+        for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
+            jobs.append(dict(name=f"tension{z:g}-outlet{depth}-b{ob:g}-row1-{tag}-dx{dx}",
+                             row="row1", qlpm=q, top_bc=tb,
+                             coeffs=dict(b=ob, tensionViscosity=z), perm=MACDONALD,
+                             endTime=0.3, args=("-outlet", depth, "-dx", dx)))
+if "tensionrows" in want:
+    # the same on the other silos (12 L/min and open top, default meshes)
+    # and the grain sizes and Beverloo of row 1
+    depth = os.environ.get("OUTLET", "10")
+    ob = float(os.environ.get("OUTLETB", "0.54"))
+    z = float(os.environ.get("ZETA", "0.1"))
+    co = dict(b=ob, tensionViscosity=z)
+    pre = f"tension{z:g}-outlet{depth}-b{ob:g}"
+    for r in ("row3", "row4", "row5", "row1-3D"):
+        jobs.append(dict(name=f"{pre}-{r}-q12", row=r, qlpm=12, coeffs=co,
+                         perm=MACDONALD, endTime=0.3, args=("-outlet", depth)))
+        jobs.append(dict(name=f"{pre}-{r}-open", row=r, qlpm=0, top_bc="open", coeffs=co,
+                         perm=MACDONALD, endTime=0.4, args=("-outlet", depth)))
+    for tag, dd in (("d190", 190e-6), ("d1129", 1129e-6)):
+        jobs.append(dict(name=f"{pre}-row1-{tag}-q12", row="row1", qlpm=12, d=dd,
+                         coeffs=co, perm=MACDONALD, endTime=0.3, args=("-outlet", depth)))
+    for D in (15, 20):
+        jobs.append(dict(name=f"{pre}-bev-D{D}", row="row1", qlpm=0, top_bc="open",
+                         coeffs=co, perm=MACDONALD, endTime=0.3,
+                         args=("-outlet", depth, "-D", str(D))))
+    for tag, q, tb in (("closed", 0, "inject"), ("q6", 6, "inject")):
+        jobs.append(dict(name=f"{pre}-row1-{tag}-dx1", row="row1", qlpm=q, top_bc=tb,
+                         coeffs=co, perm=MACDONALD, endTime=0.3,
+                         args=("-outlet", depth, "-dx", "1")))
 only = os.environ.get("ONLY")       # comma-separated run names
 if only:
     jobs = [j for j in jobs if j["name"] in only.split(",")]

@@ -58,6 +58,13 @@
 
         // d(alpha)/dt + div(alpha U) = alpha div(u_p): the granular region
         // grows with its own dilation (source = the mixture divergence)
+        // (with tensionViscosity: plus the dilation of the cells in
+        // tension, which the last pressure solution imposed)
+        tmp<volScalarField::Internal> tdivUp(dilatationPtr()());
+        if (tensionDilatationPtr.valid())
+        {
+            tdivUp = dilatationPtr()() + tensionDilatationPtr()();
+        }
         MULES::explicitSolve
         (
             geometricOneField(),
@@ -65,7 +72,7 @@
             phi,
             alphaPhi,
             zeroField(),
-            dilatationPtr()(),
+            tdivUp(),
             oneField(),
             zeroField()
         );

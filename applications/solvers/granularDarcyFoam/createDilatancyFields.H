@@ -43,6 +43,8 @@ if (dilatant)
 autoPtr<volScalarField> grainFractionPtr;
 autoPtr<volScalarField> packingPtr;
 autoPtr<volScalarField> dilatationPtr;
+// The dilation where the grains would be in tension (tensionViscosity > 0)
+autoPtr<volScalarField> tensionDilatationPtr;
 autoPtr<surfaceScalarField> grainPhi0Ptr;
 
 if (dilatant && nAlphaSubCycles != 1)
@@ -127,6 +129,21 @@ if (dilatant)
             zeroGradientFvPatchScalarField::typeName
         )
     );
+
+    if (dilatancy->tensionViscosity() > 0)
+    {
+        tensionDilatationPtr.reset
+        (
+            new volScalarField
+            (
+                IOobject("tensionDilatation", runTime.timeName(), mesh,
+                    IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+                mesh,
+                dimensionedScalar(dimless/dimTime, Zero),
+                zeroGradientFvPatchScalarField::typeName
+            )
+        );
+    }
 
     grainPhi0Ptr.reset
     (

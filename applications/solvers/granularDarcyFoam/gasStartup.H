@@ -123,7 +123,19 @@ if
         << " analytical), mesh " << Smesh << " m2 (patches "
         << flatOutput(patchNames) << " x scale " << scale << "), "
         << 100*(Smesh - S0)/max(S0, VSMALL) << " %" << nl;
-    if (mag(Smesh - S0) > 0.01*S0)
+    bool column = false;
+    for (const label patchi : orificePatches)
+    {
+        column = column
+         || mesh.boundaryMesh()[patchi].inGroup("outletColumn");
+    }
+    if (column)
+    {
+        Info<< "    The orifice patches bound an outlet column (group"
+            << " outletColumn, siloMesh -outlet): the orifice plane is"
+            << " interior, its area is not checked" << nl;
+    }
+    else if (mag(Smesh - S0) > 0.01*S0)
     {
         WarningInFunction
             << "Orifice area of the analytical model S0 = " << S0

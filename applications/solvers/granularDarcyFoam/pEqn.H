@@ -60,6 +60,23 @@
             // div(phi) = alpha div(u_p), the dilation of the grains
             p_rghEqn += dilatationPtr()();
         }
+        // Grains cannot pull on each other: where the granular region's
+        // pressure is negative (at the last solution) they separate at
+        // the rate alpha (-p)/zeta (zeta = tensionViscosity), implicit in
+        // p = p_rgh + rho gh, so that p -> 0 there as zeta -> 0
+        tmp<volScalarField> tTensionCoeff;
+        if (tensionDilatationPtr.valid())
+        {
+            tTensionCoeff =
+                alpha1*neg(p)
+               /dimensionedScalar
+                (
+                    "tensionViscosity", dimPressure*dimTime,
+                    dilatancy->tensionViscosity()
+                );
+            p_rghEqn -= fvm::Sp(tTensionCoeff(), p_rgh);
+            p_rghEqn -= tTensionCoeff()*rho*gh;
+        }
 
         p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
 
@@ -74,13 +91,32 @@
             U = HbyA + rAU*faceReconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
+
+            if (tTensionCoeff.valid())
+            {
+                // the separation rate this solution imposed (the flux's
+                // divergence holds it): the next alpha step's source
+                volScalarField& T = tensionDilatationPtr();
+                T = -tTensionCoeff()*(p_rgh + rho*gh);
+                T.correctBoundaryConditions();
+                const scalar Vt = gSum
+                (
+                    neg(-T.primitiveField())*mesh.V().field()
+                );
+                Info<< "Tension: " << Vt << " m3 of grains separating, max "
+                    << "rate " << gMax(T.primitiveField()) << " 1/s" << endl;
+            }
         }
     }
 
     if (dilatant)
     {
         // Continuity error against the imposed dilation
-        const volScalarField contErr(fvc::div(phi) - dilatationPtr());
+        volScalarField contErr(fvc::div(phi) - dilatationPtr());
+        if (tensionDilatationPtr.valid())
+        {
+            contErr -= tensionDilatationPtr();
+        }
         const scalar sumLocalContErr = runTime.deltaTValue()
            *mag(contErr)().weightedAverage(mesh.V()).value();
         const scalar globalContErr = runTime.deltaTValue()

@@ -75,6 +75,10 @@ if (gasCoupled)
         {
             // div(K grad pf) = div(u_p): dilating grains draw gas in
             pfEqn -= dilatationPtr()();
+            if (tensionDilatationPtr.valid())
+            {
+                pfEqn -= tensionDilatationPtr()();
+            }
         }
         const bool lastIter =
             !forchheimer || iter == nPfIter

@@ -144,6 +144,11 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
         os  << "    permeability of phib - " << permeabilityDilation_
             << " (phib - phi) (permeabilityDilation, a diagnosis)" << nl;
     }
+    if (tensionViscosity_ > 0)
+    {
+        os  << "    grains in tension separate at alpha (-p)/zeta,"
+            << " tensionViscosity zeta " << tensionViscosity_ << " Pa s" << nl;
+    }
     if (nonlocalLength_ > 0)
     {
         os  << "    I of the rate law filtered over nonlocalLength "

@@ -76,6 +76,7 @@ Usage
         poreGasSource | the dilation is the source of the pore-pressure equation (no: only to study its effect) | no | yes
         localPermeability | the Ergun permeability is that of the local packing (no: of phib; only to study its effect) | no | yes
         permeabilityDilation | share w of the dilation the gas sees: permeability of phib - w (phib - phi), in [0, 1] (a diagnosis, not a literature value) | no | 1
+        tensionViscosity | zeta [Pa s]: where the granular pressure is negative the grains separate at the rate alpha (-p)/zeta, imposed implicitly with the pressure (0: off, the continuum carries tension; a probe, validation/dilatancy) | no | 0
     \endtable
 
     With nonlocalLength > 0 the dilation near the orifice rim, where the

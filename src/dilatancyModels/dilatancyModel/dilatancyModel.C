@@ -46,7 +46,8 @@ Foam::dilatancyModel::dilatancyModel
     relaxationTime_(0),
     poreGasSource_(true),
     permeabilityDilation_(1),
-    nonlocalLength_(0)
+    nonlocalLength_(0),
+    tensionViscosity_(0)
 {
     // optionalSubDict returns the top level without the sub-dictionary;
     // the coefficients then come from their defaults
@@ -77,6 +78,9 @@ Foam::dilatancyModel::dilatancyModel
     }
     nonlocalLength_ = checkedEntries::getOrDefault(coeffs_,
         "nonlocalLength", dimLength, 0,
+        checkedEntries::nonNegative()).value();
+    tensionViscosity_ = checkedEntries::getOrDefault(coeffs_,
+        "tensionViscosity", dimPressure*dimTime, 0,
         checkedEntries::nonNegative()).value();
 
 }

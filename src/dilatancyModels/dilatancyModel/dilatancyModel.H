@@ -117,6 +117,10 @@ protected:
         //  number of the rate law [m]; 0: local (no filter)
         scalar nonlocalLength_;
 
+        //- Viscosity zeta [Pa s] of the separation of grains in tension:
+        //  where p < 0 they dilate at alpha (-p)/zeta; 0: off
+        scalar tensionViscosity_;
+
 
 public:
 
@@ -185,6 +189,11 @@ public:
             //- Does the dilation draw gas in (div(K grad p_f) = div(u_p))?
             //  (poreGasSource, default yes; no only to study its effect)
             bool poreGasSource() const { return poreGasSource_; }
+
+            //- Viscosity of the separation of grains in tension
+            //  (tensionViscosity [Pa s], default 0: off, the continuum may
+            //  carry tension as in the paper's)
+            scalar tensionViscosity() const { return tensionViscosity_; }
 
             //- Does the gas see the local packing at all? (no with
             //  localPermeability no, i.e. permeabilityDilation 0: the bulk
@@ -294,7 +303,7 @@ public:
                 {
                     "dilatationRelaxationTime", "poreGasSource",
                     "localPermeability", "permeabilityDilation",
-                    "nonlocalLength"
+                    "nonlocalLength", "tensionViscosity"
                 }
             );
         }

@@ -189,6 +189,12 @@ int main()
             !dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
                 " PailhaPouliquenCoeffs { localPermeability no; }"), phib)
                 ->localPermeability(), "yes");
+        close("tensionViscosity defaults to 0 (the continuum may carry "
+            "tension)", local->tensionViscosity(), 0, 0);
+        close("tensionViscosity 0.1 Pa s is read",
+            dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+                " PailhaPouliquenCoeffs { tensionViscosity 0.1; }"), phib)
+                ->tensionViscosity(), 0.1, 1e-15);
         close("permeabilityDilation defaults to 1: the gas sees phi",
             local->permeabilityPacking(0.45), 0.45, 1e-15);
         close("permeabilityDilation 0.6: the gas sees phib - 0.6 (phib - phi)",
@@ -264,6 +270,15 @@ int main()
             " PailhaPouliquenCoeffs { localPermeability no;"
             " permeabilityDilation 0.5; }"), phib); },
         {"'localPermeability no'", "'permeabilityDilation'"});
+    expectFatal("negative tensionViscosity names it",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { tensionViscosity -0.1; }"), phib); },
+        {"'tensionViscosity'"});
+    expectFatal("tensionViscosity in the wrong units names it",
+        [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
+            " PailhaPouliquenCoeffs { tensionViscosity [0 2 -1 0 0 0 0] 0.1; }"),
+            phib); },
+        {"'tensionViscosity'"});
     expectFatal("negative nonlocalLength names it",
         [&](){ dilatancyModel::New(granularDict("dilatancyModel PailhaPouliquen;"
             " PailhaPouliquenCoeffs { nonlocalLength -1e-3; }"), phib); },
