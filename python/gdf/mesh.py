@@ -60,12 +60,14 @@ Mesh
                         axisymmetric wedge about z (cylinder with bottom
                         disk, blockMesh)                   [3]
   -thickness <mm>       2D slice thickness (y)             [dx]
-  -outlet <mm>          -dim axi: an open column of the orifice's diameter
-                        and this depth below the orifice; its side and
-                        bottom are the patch orifice (open to the room),
-                        the orifice plane is interior, so the grains fall
-                        out through it and the gas leaves through the
-                        falling jet                        [0: none]
+  -outlet <mm>          an outlet column: the orifice's cross-section
+                        extruded this deep out of the silo (down below a
+                        bottom orifice, along +x beside a lateral slot);
+                        its sides and end are the patch orifice (group
+                        outletColumn, open to the room), the orifice plane
+                        is interior, so the grains fall out through it
+                        and the gas leaves through the falling jet; not
+                        with -tet or a lateral disk        [0: none]
   -tet                  gmsh: tetrahedra (OpenCASCADE, true round/curved
                         orifice edges) instead of extruded hexahedra
   -frontAndBack         3D box, blockMesh: the y = +-T/2 walls become their

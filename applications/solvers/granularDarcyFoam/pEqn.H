@@ -103,7 +103,7 @@
                 (
                     neg(-T.primitiveField())*mesh.V().field()
                 );
-                Info<< "Tension: " << Vt << " m3 of grains separating, max "
+                Info<< "Tension: " << Vt << " m3 (mesh) of grains separating, max "
                     << "rate " << gMax(T.primitiveField()) << " 1/s" << endl;
             }
         }
