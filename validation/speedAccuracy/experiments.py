@@ -5,7 +5,8 @@ d 538 um, Q_air 12 L/min), measured two ways: against the experiments
 finest mesh of the same model.  Reads the committed results of
 validation/row13D (the paper's continuum, 3D and axi, Darcy and
 Forchheimer) and validation/dilatancy (PailhaPouliquen b 0.7 and today's
-continuum with today's numerics, axi and 3D at several meshes).
+continuum with today's numerics, axi and 3D at several meshes; and the
+outlet-column probe, siloMesh -outlet 10 with b 0.54, axi).
 
     validation/speedAccuracy/experiments.py   -> pareto_experiment.png,
                                                   experiments.csv, a table
@@ -37,6 +38,10 @@ F = {
     "dilatant 3D, Macdonald (3D tutorial)": [("dx 6", rd.get("macmesh3D-row1-q12-dx6")),
                                              ("dx 4", rd.get("mac3D-row1-q12")),
                                              ("dx 3", rd.get("macmesh3D-row1-q12-dx3"))],
+    "dilatant axi + outlet column, b 0.54 (probe)": [
+        ("dx 2", rd.get("outlet10-b0.54-row1-q12-dx2")),
+        ("dx 1", rd.get("outlet10-b0.54-row1-q12")),
+        ("dx 0.5", rd.get("outlet10-b0.54-row1-q12-dx0.5"))],
 }
 pts = []
 for fam, runs in F.items():
@@ -55,7 +60,7 @@ with open(os.path.join(here, "experiments.csv"), "w") as f:
         w.writerow({k: (f"{x:.5g}" if isinstance(x, float) else x) for k, x in p.items()})
 
 fig, axs = plt.subplots(1, 2, figsize=(11, 4.6), sharex=True)
-mk = dict(zip(F, ("s", "v", "D", "o", "^", "P", "X")))
+mk = dict(zip(F, ("s", "v", "D", "o", "^", "P", "X", "*")))
 for fam in F:
     pp = [p for p in pts if p["family"] == fam]
     if not pp:
