@@ -827,39 +827,10 @@ def geo_hex(p):
         s.append("EndFor")
         cur = "nst()"
     big = 2 * max(L, T, p["H"])
-    hout = p["outlet"]
-    if hout > 0:
-        # the outlet column: the orifice's own faces extruded out of the
-        # silo (down below a bottom orifice, along +x beside a lateral
-        # slot), so the orifice plane becomes interior
-        sz = graded_sizes(hout, rf, dx, r)
-        if p["orifice"] == "bottom":
-            if p["type"] == "disk":
-                s.append("of() = {si};")
-            else:
-                s.append("of() = Surface In BoundingBox{%.9g, %.9g, %.9g, "
-                         "%.9g, %.9g, %.9g};" % (-D / 2 - e, -W / 2 - e, -e,
-                                                 D / 2 + e, W / 2 + e, e))
-            s.append("For i In {0:#of()-1}")
-            s.append("  ex() = Extrude{0, 0, %.12g}{Surface{of(i)}; %s; "
-                     "Recombine;};" % (-hout, layers(sz)))
-            s.append("EndFor")
-        else:
-            zo = p["zo"]
-            xmin0 = math.sqrt((L / 2) ** 2 - (W / 2) ** 2) - e if cyl \
-                else L / 2 - e
-            m0 = 0.01 * W + e
-            s.append("of() = Surface In BoundingBox{%.9g, %.9g, %.9g, %.9g, "
-                     "%.9g, %.9g};" % (xmin0, -W / 2 - m0, p["zo"] - e, big,
-                                       W / 2 + m0, zo + D + e))
-            s.append("For i In {0:#of()-1}")
-            s.append("  ex() = Extrude{%.12g, 0, 0}{Surface{of(i)}; %s; "
-                     "Recombine;};" % (hout, layers(sz)))
-            s.append("EndFor")
     if p["orifice"] == "bottom":
         hx = D / 2 * (1.1 if p["type"] == "disk" else 1.0)
         hy = D / 2 * 1.1 if p["type"] == "disk" else W / 2
-        ob = (-hx - e, -hy - e, -hout - e, hx + e, hy + e, e)
+        ob = (-hx - e, -hy - e, -e, hx + e, hy + e, e)
     else:
         zo = p["zo"]
         if cyl and p["type"] == "disk":
@@ -876,6 +847,23 @@ def geo_hex(p):
         if not (cyl and p["type"] == "disk"):
             m = 0.01 * W + e   # the area-preserving radius is ~0.2 % > R
             ob = (xmin, -W / 2 - m, zo - e, big, W / 2 + m, zo + D + e)
+    hout = p["outlet"]
+    if hout > 0:
+        # the outlet column: the orifice's own faces (those in its box)
+        # extruded out of the silo, down below a bottom orifice, along +x
+        # beside a lateral slot (whose box already reaches beyond the
+        # wall), so the orifice plane becomes interior
+        bottom = p["orifice"] == "bottom"
+        s.append("of() = Surface In BoundingBox{%s};"
+                 % ", ".join("%.9g" % x for x in ob))
+        s.append("For i In {0:#of()-1}")
+        s.append("  ex() = Extrude{%.12g, 0, %.12g}{Surface{of(i)}; %s; "
+                 "Recombine;};" % (0 if bottom else hout,
+                                   -hout if bottom else 0,
+                                   layers(graded_sizes(hout, rf, dx, r))))
+        s.append("EndFor")
+        if bottom:
+            ob = ob[:2] + (-hout - e,) + ob[3:]
     s.append(geo_classify(p, big, ob if isinstance(ob, list) else [ob]))
     return "\n".join(s) + "\n"
 

@@ -48,7 +48,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
   wpermrows: the same on rows 2-5 and row 1 3D at 12 L/min, w WPERM (0.8)
   outlet : the falling jet below the orifice (siloMesh -outlet OUTLET mm,
            default 10): row 1 axi open / closed / 6 / 12 / 24 L/min at b
-           OUTLETB (0.7); outletmesh: open, 12, 24 L/min on dx 2, 0.5 mm;
+           OUTLETB (0.54); outletmesh: open, 12, 24 L/min on dx 2, 0.5 mm;
            outletrows: rows 3-5 and row 1 3D at 12 L/min and open top;
            outletmore: d 190 / 1129 um, Beverloo D 15 / 20, depth 5 / 20
   tension: grains that cannot carry tension (tensionViscosity ZETA, 0.1 Pa
@@ -89,6 +89,11 @@ runs = os.path.join(here, "runs")
 
 MACDONALD = "A=180,B=1.8"   # Macdonald et al. 1979, smooth spheres
 K_CAL = float(os.environ.get("K_CAL", "4"))   # K of the runs (Pailha and Pouliquen 2009)
+# the outlet-column and tension probes: the column's depth [mm], b (0.54:
+# recalibrated on the open top with the column), tensionViscosity [Pa s]
+depth = os.environ.get("OUTLET", "10")
+ob = float(os.environ.get("OUTLETB", "0.54"))
+z = float(os.environ.get("ZETA", "0.1"))
 
 TUT = {
     "row1": ("cylinderBottomDisk/axi", 538e-6, 2e-4, []),
@@ -511,12 +516,10 @@ if "nbev" in want:
                              endTime=0.16 if D < 20 else 0.24, args=("-D", str(D))))
 if "outlet" in want or "outletmesh" in want:
     # the falling jet below the orifice (siloMesh -outlet: an open column
-    # of the orifice's diameter and depth OUTLET mm, default D; the orifice
+    # of the orifice's cross-section and depth OUTLET mm (10); the orifice
     # plane is interior, so the grains' pressure and the gas pressure there
-    # come out of the flow instead of being held at 0), b OUTLETB (0.7),
+    # come out of the flow instead of being held at 0), b OUTLETB (0.54),
     # Macdonald's constants, row 1 axi
-    depth = os.environ.get("OUTLET", "10")
-    ob = float(os.environ.get("OUTLETB", "0.7"))
     pts = [("open", 0, "open"), ("closed", 0, "inject"), ("q6", 6, "inject"),
            ("q12", 12, "inject"), ("q24", 24, "inject")]
     if "outlet" in want:
@@ -534,8 +537,6 @@ if "outletrows" in want or "outletmore" in want:
     # the outlet column (OUTLET mm) on the other silos at 12 L/min, default
     # tutorial meshes, b OUTLETB; row 2's lateral disk (a staircase of wall
     # faces) cannot carry one
-    depth = os.environ.get("OUTLET", "10")
-    ob = float(os.environ.get("OUTLETB", "0.7"))
     if "outletrows" in want:
         for r in ("row3", "row4", "row5", "row1-3D"):
             jobs.append(dict(name=f"outlet{depth}-b{ob:g}-{r}-q12", row=r, qlpm=12,
@@ -565,9 +566,6 @@ if "tension" in want:
     # grains that cannot carry tension (tensionViscosity zeta, ZETA Pa s,
     # default 0.1), with the outlet column (OUTLET mm) and b OUTLETB:
     # row 1 axi open / 12 / 24 L/min on dx 2, 1, 0.5 mm (TENSIONDX)
-    depth = os.environ.get("OUTLET", "10")
-    ob = float(os.environ.get("OUTLETB", "0.54"))
-    z = float(os.environ.get("ZETA", "0.1"))
     for dx in os.environ.get("TENSIONDX", "2,1,0.5").split(","):
         for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
             jobs.append(dict(name=f"tension{z:g}-outlet{depth}-b{ob:g}-row1-{tag}-dx{dx}",
@@ -577,9 +575,6 @@ if "tension" in want:
 if "tensionrows" in want:
     # the same on the other silos (12 L/min and open top, default meshes)
     # and the grain sizes and Beverloo of row 1
-    depth = os.environ.get("OUTLET", "10")
-    ob = float(os.environ.get("OUTLETB", "0.54"))
-    z = float(os.environ.get("ZETA", "0.1"))
     co = dict(b=ob, tensionViscosity=z)
     pre = f"tension{z:g}-outlet{depth}-b{ob:g}"
     for r in ("row3", "row4", "row5", "row1-3D"):

@@ -58,13 +58,7 @@
 
         // d(alpha)/dt + div(alpha U) = alpha div(u_p): the granular region
         // grows with its own dilation (source = the mixture divergence)
-        // (with tensionViscosity: plus the dilation of the cells in
-        // tension, which the last pressure solution imposed)
-        tmp<volScalarField::Internal> tdivUp(dilatationPtr()());
-        if (tensionDilatationPtr.valid())
-        {
-            tdivUp = dilatationPtr()() + tensionDilatationPtr()();
-        }
+        const tmp<volScalarField::Internal> tdivUp(imposedDilatation());
         MULES::explicitSolve
         (
             geometricOneField(),

@@ -47,6 +47,33 @@ autoPtr<volScalarField> dilatationPtr;
 autoPtr<volScalarField> tensionDilatationPtr;
 autoPtr<surfaceScalarField> grainPhi0Ptr;
 
+// The velocity divergence imposed on the grains: the rate law's dilation,
+// plus the separation of grains in tension that the last pressure solution
+// imposed (tensionViscosity).  The alpha and pore-gas sources and the
+// continuity check use it; pEqn.H imposes the two parts (the second
+// implicitly)
+auto imposedDilatation = [&]() -> tmp<volScalarField::Internal>
+{
+    if (tensionDilatationPtr.valid())
+    {
+        return dilatationPtr()() + tensionDilatationPtr()();
+    }
+    return tmp<volScalarField::Internal>(dilatationPtr()());
+};
+
+// A dilation rate field [1/s], read on restart
+auto newRateField = [&](const word& name)
+{
+    return new volScalarField
+    (
+        IOobject(name, runTime.timeName(), mesh,
+            IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedScalar(dimless/dimTime, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+};
+
 if (dilatant && nAlphaSubCycles != 1)
 {
     FatalIOErrorInFunction(alphaControls)
@@ -118,31 +145,10 @@ if (dilatant)
     );
     dilatancy->packing(grainFractionPtr(), alpha1, packingPtr());
 
-    dilatationPtr.reset
-    (
-        new volScalarField
-        (
-            IOobject("dilatation", runTime.timeName(), mesh,
-                IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
-            mesh,
-            dimensionedScalar(dimless/dimTime, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
-    );
-
+    dilatationPtr.reset(newRateField("dilatation"));
     if (dilatancy->tensionViscosity() > 0)
     {
-        tensionDilatationPtr.reset
-        (
-            new volScalarField
-            (
-                IOobject("tensionDilatation", runTime.timeName(), mesh,
-                    IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
-                mesh,
-                dimensionedScalar(dimless/dimTime, Zero),
-                zeroGradientFvPatchScalarField::typeName
-            )
-        );
+        tensionDilatationPtr.reset(newRateField("tensionDilatation"));
     }
 
     grainPhi0Ptr.reset

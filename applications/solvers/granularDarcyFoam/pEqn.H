@@ -112,11 +112,10 @@
     if (dilatant)
     {
         // Continuity error against the imposed dilation
-        volScalarField contErr(fvc::div(phi) - dilatationPtr());
-        if (tensionDilatationPtr.valid())
-        {
-            contErr -= tensionDilatationPtr();
-        }
+        const volScalarField::Internal contErr
+        (
+            fvc::div(phi)().internalField() - imposedDilatation()()
+        );
         const scalar sumLocalContErr = runTime.deltaTValue()
            *mag(contErr)().weightedAverage(mesh.V()).value();
         const scalar globalContErr = runTime.deltaTValue()

@@ -74,11 +74,7 @@ if (gasCoupled)
         if (dilatant && dilatancy->poreGasSource())
         {
             // div(K grad pf) = div(u_p): dilating grains draw gas in
-            pfEqn -= dilatationPtr()();
-            if (tensionDilatationPtr.valid())
-            {
-                pfEqn -= tensionDilatationPtr()();
-            }
+            pfEqn -= imposedDilatation();
         }
         const bool lastIter =
             !forchheimer || iter == nPfIter
