@@ -221,11 +221,14 @@ plt.title("Row 1 (L 60, D 10 mm, d 538 um), axisymmetric, dx 1 mm")
 plt.legend(fontsize=7); plt.tight_layout()
 plt.savefig(os.path.join(here, "Q_vs_Qair.png"), dpi=110); plt.close()
 
-# Beverloo with the top open: Q against D (row 1 silo, d 538 um, axi dx 1 mm)
-D_RUNS = {("b0.7", 10): "pred-row1-open", ("none", 10): "bev-D10-none"}
+# Beverloo with the top open: Q against D (row 1 silo, d 538 um), on the axi
+# dx 1 mm wedge and on the 3D tutorial's gmsh mesh (dx/refine 4/2 mm)
+D_RUNS = {"axi": {("b0.7", 10): "pred-row1-open", ("none", 10): "bev-D10-none"},
+          "3D": {("b0.7", 10): "mac3D-row1-open", ("none", 10): "open-row1-3D-none"}}
 for D in (15, 20):
     for m in ("b0.7", "none"):
-        D_RUNS[(m, D)] = f"bev-D{D}-{m}"
+        D_RUNS["axi"][(m, D)] = f"bev-D{D}-{m}"
+        D_RUNS["3D"][(m, D)] = f"bev3D-D{D}-{m}"
 byname = {r["name"]: r for r in rows}
 NL_B = os.environ.get("NL_B", "1.1")   # b of the l = 2 mm mesh series
 
@@ -308,45 +311,55 @@ for lab, hs, names in MESH_SERIES:
                + (f"{rr['p']:.2f} | {rr['fExt']:.2f} | {pct(rr['fExt'], m):+.1f} % | "
                   f"{100*rr['gciFine']:.1f} % |" if not rr["note"] else "- | | | |"))
 
-out.append("\n## Beverloo, open top: Q against D (row 1 silo L 60 mm, d 538 um, axi dx 1 mm)\n")
+out.append("\n## Beverloo, open top: Q against D (row 1 silo L 60 mm, d 538 um)\n")
 out.append("Eq. (1): Q0 = C0 phib rho_p (1 - alpha_D exp(-beta D/d)) pi D^2/4 sqrt(g D), "
            "Table I row 1 (C0 0.69, alpha_D 0.81, beta 0.08). C = Q/(phib rho_p pi D^2/4 "
-           "sqrt(g D)) is the discharge coefficient; Eq. (1) gives C0 G_D(D/d).\n")
-out.append("| D [mm] | D/d | Eq. (1) [g/s] | C of Eq. (1) | b 0.7 [g/s] | vs Eq. (1) | C | none [g/s] | vs Eq. (1) | C |")
-out.append("|---|---|---|---|---|---|---|---|---|---|")
+           "sqrt(g D)) is the discharge coefficient; Eq. (1) gives C0 G_D(D/d). "
+           "axi: the dx 1 mm wedge; 3D: the 3D tutorial's gmsh mesh (dx/refine 4/2 mm, "
+           "Macdonald's constants, which without air move Q by under 1 %).\n")
 bev = {}
 notes = []
 try:
-    for D in (10, 15, 20):
-        q1 = eq1(D)
-        S = np.pi*(D*1e-3)**2/4*0.6*RHO_P*np.sqrt(9.81*D*1e-3)
-        cells = [f"{D}", f"{D/0.538:.1f}", f"{1e3*q1:.2f}", f"{q1/S:.3f}"]
-        for m in ("b0.7", "none"):
-            q, note = q_of(D_RUNS[(m, D)])
-            if note:
-                notes.append(f"{D_RUNS[(m, D)]}{note}")
-            bev[(m, D)] = q
-            cells += [f"{1e3*q:.2f}", f"{pct(q, q1):+.1f} %", f"{q/S:.3f}"] if q else ["", "", ""]
-        bev[("eq1", D)] = q1
-        out.append("| " + " | ".join(cells) + " |")
     Ds = np.array([10, 15, 20.0])
-    for m in ("eq1", "b0.7", "none"):
-        if all(bev.get((m, D)) for D in Ds):
-            n = np.polyfit(np.log(Ds), np.log([bev[(m, D)] for D in Ds]), 1)[0]
-            # Beverloo's empty annulus: Q^(2/5) linear in D, zero at k d
-            sl, ic = np.polyfit(Ds, [bev[(m, D)]**0.4 for D in Ds], 1)
-            out.append(f"\n{m}: Q ~ D^{n:.2f} over D 10-20 mm; Q^(2/5) linear in D vanishes at "
-                       f"D = {-ic/sl:.2f} mm, k = {-ic/sl/0.538:.2f} grain diameters")
+    for mesh, runmap in D_RUNS.items():
+        out.append(f"\n{mesh}:\n")
+        out.append("| D [mm] | D/d | Eq. (1) [g/s] | C of Eq. (1) | b 0.7 [g/s] | vs Eq. (1) | C "
+                   "| none [g/s] | vs Eq. (1) | C |")
+        out.append("|---|---|---|---|---|---|---|---|---|---|")
+        for D in (10, 15, 20):
+            q1 = eq1(D)
+            S = np.pi*(D*1e-3)**2/4*0.6*RHO_P*np.sqrt(9.81*D*1e-3)
+            cells = [f"{D}", f"{D/0.538:.1f}", f"{1e3*q1:.2f}", f"{q1/S:.3f}"]
+            for m in ("b0.7", "none"):
+                q, note = q_of(runmap[(m, D)])
+                if note:
+                    notes.append(f"{runmap[(m, D)]}{note}")
+                bev[(mesh, m, D)] = q
+                cells += [f"{1e3*q:.2f}", f"{pct(q, q1):+.1f} %", f"{q/S:.3f}"] if q else ["", "", ""]
+            bev[(mesh, "eq1", D)] = q1
+            out.append("| " + " | ".join(cells) + " |")
+        for m in ("eq1", "b0.7", "none"):
+            if all(bev.get((mesh, m, D)) for D in Ds):
+                qs = [bev[(mesh, m, D)] for D in Ds]
+                n = np.polyfit(np.log(Ds), np.log(qs), 1)[0]
+                # Beverloo's empty annulus: Q^(2/5) linear in D, zero at k d
+                sl, ic = np.polyfit(Ds, [q**0.4 for q in qs], 1)
+                out.append(f"\n{m}: Q ~ D^{n:.2f} over D 10-20 mm; Q^(2/5) linear in D "
+                           f"vanishes at D = {-ic/sl:.2f} mm, k = {-ic/sl/0.538:.2f} grain diameters")
     out += [f"\n{n}" for n in notes]
     plt.figure(figsize=(6.4, 4.4))
     Dc = np.linspace(8, 22, 29)
     plt.plot(Dc, [1e3*eq1(D) for D in Dc], "k-", label="Eq. (1), Table I row 1")
-    for m, mk, lab in (("b0.7", "o", "PailhaPouliquen b 0.7"), ("none", "s", "none (the paper's continuum)")):
-        p = [(D, 1e3*bev[(m, D)]) for D in (10, 15, 20) if bev.get((m, D))]
-        plt.plot(*zip(*p), mk, mfc="none" if m == "none" else None, label=lab)
+    for mesh, col in (("axi", "C0"), ("3D", "C3")):
+        for m, mk, lab in (("b0.7", "o", "PailhaPouliquen b 0.7"),
+                           ("none", "s", "none (the paper's continuum)")):
+            p = [(D, 1e3*bev[(mesh, m, D)]) for D in (10, 15, 20) if bev.get((mesh, m, D))]
+            if p:
+                plt.plot(*zip(*p), mk, color=col, mfc="none" if m == "none" else None,
+                         label=f"{lab}, {mesh}")
     plt.xscale("log"); plt.yscale("log")
     plt.xlabel("D [mm]"); plt.ylabel("Q [g/s]")
-    plt.title("Open top, row 1 silo (L 60 mm), d 538 um, axi dx 1 mm")
+    plt.title("Open top, row 1 silo (L 60 mm), d 538 um: axi dx 1 mm, 3D 4/2 mm")
     plt.legend(fontsize=8); plt.tight_layout()
     plt.savefig(os.path.join(here, "beverloo.png"), dpi=110); plt.close()
 except Exception as err:

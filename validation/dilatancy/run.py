@@ -71,6 +71,7 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            (default 4/2)
   tau3   : the row 1 and rows 2-5 points again with the lag tau = 3 ms
   sens   : sensitivity of row 1 (12 L/min) to phiMin, b and the lag tau
+  bev3D  : the same on the 3D tutorial's mesh, D 15 and 20 mm, b 0.7 and none
   bev    : Beverloo, row 1 axi, d 538 um, top open, no air: D = 10, 15,
            20 mm, b 0.7 and without dilatancy (D 10 with b 0.7 is
            pred-row1-open)
@@ -504,6 +505,15 @@ if "bev" in want:
             jobs.append(dict(name=f"bev-D{D}-{'b0.7' if dil else 'none'}", row="row1",
                              qlpm=0, top_bc="open", dil=dil, coeffs=dict(b=0.7),
                              endTime=0.16 if D < 20 else 0.24, args=("-D", str(D))))
+if "bev3D" in want:
+    # the same Beverloo curve on the 3D tutorial's gmsh mesh (dx/refine 4/2
+    # mm), Macdonald's constants, b 0.7 and none; D 10 is mac3D-row1-open
+    # and open-row1-3D-none
+    for D in (15, 20):
+        for dil in (True, False):
+            jobs.append(dict(name=f"bev3D-D{D}-{'b0.7' if dil else 'none'}", row="row1-3D",
+                             qlpm=0, top_bc="open", dil=dil, coeffs=dict(b=0.7),
+                             perm=MACDONALD, endTime=0.4, args=("-D", str(D))))
 if "nbev" in want:
     # the open-top Beverloo curve of row 1 (D 15, 20 mm; D 10 is the
     # calibration run) for n 1 / 1.5 / 2 with b calibrated at D 10, all with
