@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Tables and plots of validation/dilatancy (run.py first):
 README tables (tables.md), Q_vs_Qair.png (row 1, Fig. 2c/7a), pf_axis.png
-(Fig. 3b).  Needs the runs/ folders for the pore pressure and phi_o.
+(Fig. 3b).  What it reads from the runs/ folders (git-ignored: phi_o, the
+Q_i noise, the axis gradients) it keeps in derived.csv, so that a clone
+without them rebuilds the same tables; pf_axis.png needs the folders.
 
     validation/dilatancy/post.py
 """
@@ -68,6 +70,25 @@ def pct(a, b):
     return 100*(float(a)/float(b) - 1)
 
 
+# what comes from runs/NAME is kept in derived.csv: computed and stored when
+# the run's folder is here, read back when it is not
+DERIVED = os.path.join(here, "derived.csv")
+DKEYS = ["name", "phio", "noise", "t", "far", "intercept", "nearTwo", "near", "zoneGrad"]
+derived = ({r["name"]: r for r in csv.DictReader(open(DERIVED))}
+           if os.path.exists(DERIVED) else {})
+
+
+def kept(name, **vals):
+    """vals (None where runs/name lacks them) stored for name when its
+    folder is here; returns the stored ones, float or None"""
+    if os.path.isdir(os.path.join(runs, name)):
+        row = derived.setdefault(name, {"name": name})
+        for k, v in vals.items():
+            row[k] = "" if v is None else repr(float(v))
+    r = derived.get(name, {})
+    return {k: float(r[k]) if r.get(k) else None for k in vals}
+
+
 out = ["# validation/dilatancy: tables (post.py)\n"]
 out.append("Q against the paper's fitted model: Eq. (1) (Q0) for an open top, Eq. (23) "
            "otherwise. phi_o = Q/(rho_p Q_region) is the flux-weighted packing at the orifice; "
@@ -85,8 +106,10 @@ for r in rows:
     model = r["Q0Model"] if r["top"] == "open" else r["QModel"]
     reg = (steady(os.path.join(runs, r["name"]), "orificeRegionFlux")
            or steady(os.path.join(runs, r["name"]), "regionFlow"))
-    phio = f"{float(r['Q'])/(RHO_P*float(reg['Q'])):.3f}" if reg.get("Q") else ""
-    sp = qi_spread(os.path.join(runs, r["name"]))
+    k = kept(r["name"], phio=float(r["Q"])/(RHO_P*float(reg["Q"])) if reg.get("Q") else None,
+             noise=qi_spread(os.path.join(runs, r["name"])))
+    phio = "" if k["phio"] is None else f"{k['phio']:.3f}"
+    sp = k["noise"]
     spread = "" if sp is None else (f"{100*sp:.1f} %" + (" **noisy**" if sp > 0.02 else ""))
     out.append(f"| {r['name']} | {r['top']} | {r['Qair_lpm']} | {float(r['d'])*1e6:.0f} | "
                f"{r['dilatancy']} {r['coeffs']} | {1e3*float(r['Q']):.2f} | {1e3*float(model):.2f} | "
@@ -105,6 +128,7 @@ out.append("| run | permeability | t [s] | far [Pa/m] | vs 3856 | intercept [Pa]
            "| near, two lines [Pa/m] | vs 58010 | near, z < D/4 [Pa/m] | vs 58010 |")
 out.append("|---|---|---|---|---|---|---|---|---|---|---|")
 plt.figure(figsize=(6.4, 4.4))
+pf_missing = []         # plotted runs whose profiles are not here
 for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
                    ("macmesh-row1-q12-dx2", "Macdonald, axi dx 2 mm"),
                    ("mac-row1-q12", "Macdonald, axi dx 1 mm (main job)"),
@@ -127,15 +151,20 @@ for name, perm in (("pred-row1-q12", "Ergun 150/1.75"),
                    ("nl2b1.1-row1-q12-dx1", "Macdonald, l 2 mm, b 1.1, axi dx 1 mm"),
                    ("wperm0.8-row1-q12", "Macdonald, the gas sees 0.8 of the dilation, axi dx 1 mm"),
                    ("wperm0.6-row1-q12", "Macdonald, the gas sees 0.6 of the dilation, axi dx 1 mm")):
-    s = axis_slopes(os.path.join(runs, name))
-    if not s:
+    s = axis_slopes(os.path.join(runs, name)) or {}
+    s.update(kept(name, **{k: s.get(k) for k in ("t", "far", "intercept", "near")},
+                  nearTwo=s["far"] + s["intercept"]/D_ROW1 if s else None))
+    if s["far"] is None:
         continue
-    two = s["far"] + s["intercept"]/D_ROW1
+    two = s["nearTwo"]
     out.append(f"| {name} | {perm} | {s['t']:g} | {s['far']:.0f} | {pct(s['far'], FAR_REF):+.1f} % | "
                f"{s['intercept']:.0f} | {pct(s['intercept'], INTERCEPT_REF):+.1f} % | "
                f"{two:.0f} | {pct(two, NEAR_REF):+.1f} % | "
                f"{s['near']:.0f} | {pct(s['near'], NEAR_REF):+.1f} % |")
     if name.startswith(("ksens-", "kmesh-", "kpred-", "bulkperm-", "npred-", "nl")):
+        continue
+    if "z" not in s:
+        pf_missing.append(name)
         continue
     m = s["z"] < s["zs"]
     plt.plot(1e3*s["z"][m], s["pf"][m], label=f"{name} (t {s['t']:g} s)")
@@ -146,7 +175,11 @@ plt.plot(1e3*zn, 58010*zn, "k--", lw=0.8, label="paper, near: 58010 z")
 plt.xlabel("z [mm]"); plt.ylabel("p_f [Pa]"); plt.ylim(0, 1000); plt.xlim(0, 110)
 plt.title("Row 1, d 538 um, Q_air 12 L/min: pore pressure on the axis")
 plt.legend(fontsize=7); plt.tight_layout()
-plt.savefig(os.path.join(here, "pf_axis.png"), dpi=110); plt.close()
+if pf_missing:
+    print("post.py: pf_axis.png left as it is: no runs/ folder for", " ".join(pf_missing))
+else:
+    plt.savefig(os.path.join(here, "pf_axis.png"), dpi=110)
+plt.close()
 
 # Eq. (17) with the runs' own gradient: does the granular response follow
 # the paper's driving-force model, Q = Q0 sqrt(1 + dpf/dz/(rho_p phi_o g)),
@@ -166,15 +199,15 @@ for r in rows:
     n = r["name"]
     if not (n.startswith("mac-row1-q") or n.startswith("mac3D-row1-q")) or not r.get("Q"):
         continue
-    case = os.path.join(runs, n)
-    f = os.path.join(case, "postProcessing/zoneGradPf/0/volFieldValue.dat")
-    reg = steady(case, "orificeRegionFlux")
-    if not os.path.exists(f) or not reg.get("Q"):
+    f = os.path.join(runs, n, "postProcessing/zoneGradPf/0/volFieldValue.dat")
+    last = ([l for l in open(f) if l.strip() and not l.startswith("#")][-1]
+            if os.path.exists(f) else None)
+    gz = kept(n, zoneGrad=last and float(last.replace("(", " ").replace(")", " ").split()[3]))
+    gz, phio = gz["zoneGrad"], derived.get(n, {}).get("phio")   # phio: kept above
+    if gz is None or not phio:
         continue
-    last = [l for l in open(f) if l.strip() and not l.startswith("#")][-1]
-    gz = float(last.replace("(", " ").replace(")", " ").split()[3])
+    phio = float(phio)
     Q, Q23, Q0 = 1e3*float(r["Q"]), 1e3*float(r["QModel"]), 1e3*float(r["Q0Model"])
-    phio = float(r["Q"])/(RHO_P*float(reg["Q"]))
     g23 = ((Q23/Q0)**2 - 1)*RHO_P*PHI_O_EQ2*G
     q17 = Q0*np.sqrt(max(1 + gz/(RHO_P*phio*G), 0))
     out.append(f"| {n} | {r['Qair_lpm']} | {Q:.2f} | {Q23:.2f} | {gz:.0f} | {g23:.0f} | "
@@ -365,5 +398,9 @@ try:
 except Exception as err:
     print("post.py: no Beverloo table (source etc/bashrc for siloFlowRate):", err)
 
+with open(DERIVED, "w", newline="") as fh:
+    w = csv.DictWriter(fh, DKEYS, extrasaction="ignore")
+    w.writeheader()
+    w.writerows(derived[n] for n in sorted(derived))
 open(os.path.join(here, "tables.md"), "w").write("\n".join(out) + "\n")
 print("\n".join(out))
