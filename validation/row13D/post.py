@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Post-processing of validation/row13D (run.py): tables.md and the plots.
 Reads results.csv here, ../row1Axi/results.csv (the axi d = 538 um sweep and
-the axi dx 0.5 mm level) and the runs/ folders (axial pf profiles)."""
+the axi dx 0.5 mm level) and the runs/ folders (axial pf profiles; their
+slopes are kept in axis.csv, so a clone without the folders rebuilds the
+same tables)."""
 import csv, glob, math, os, sys
 import numpy as np
 import matplotlib
@@ -217,21 +219,34 @@ out.append("Far: least-squares slope of pf(z) over 30 mm < z < surface - 10 mm. 
            "pf(0) = 0 over z < D/4 = 2.5 mm.\n")
 out.append("| run | t [s] | far dpf/dz [Pa/m] | vs 3856 | near dpf/dz [Pa/m] | vs 58010 | near/far |")
 out.append("|---|---|---|---|---|---|---|")
-cfar = None
+# the slopes are kept in axis.csv (runs/ is git-ignored): computed when the
+# run's folder is here, read back when it is not; the figure needs the folders
+AXIS = os.path.join(here, "axis.csv")
+kept = {r["case"]: r for r in csv.DictReader(open(AXIS))} if os.path.exists(AXIS) else {}
+cfar, missing = None, []
 plt.figure(figsize=(5, 4))
 for case, lab in (("row1-dx2", "3D dx 2 / 1 mm"), ("row1-dx4", "3D dx 4 / 2 mm"), ("axi-dx1", "axi dx 1 mm")):
     pr = profile(case)
-    if pr is None:
+    if pr is not None:
+        z, pf, al, t = pr
+        surf = z[al > 0.5].max() if np.any(al > 0.5) else z.max()
+        far = (z > 0.03) & (z < surf - 0.01)
+        kf, cf = np.polyfit(z[far], pf[far], 1)
+        cfar = cf if cfar is None else cfar
+        near = z < 0.0025
+        kn = np.sum(z[near]*pf[near])/np.sum(z[near]**2)
+        kept[case] = dict(case=case, t=repr(t), far=repr(kf), intercept=repr(cf), near=repr(kn))
+        plt.plot(1e3*z, pf, label=lab)
+    elif case in kept:
+        missing.append(case)
+        t, kf, kn = (float(kept[case][k]) for k in ("t", "far", "near"))
+    else:
         continue
-    z, pf, al, t = pr
-    surf = z[al > 0.5].max() if np.any(al > 0.5) else z.max()
-    far = (z > 0.03) & (z < surf - 0.01)
-    kf, cf = np.polyfit(z[far], pf[far], 1)
-    cfar = cfar if "cfar" in globals() and cfar is not None else cf
-    near = z < 0.0025
-    kn = np.sum(z[near]*pf[near])/np.sum(z[near]**2)
     out.append(f"| {lab} | {t:g} | {kf:.0f} | {100*(kf/3856-1):+.1f} % | {kn:.0f} | {100*(kn/58010-1):+.1f} % | {kn/kf:.1f} |")
-    plt.plot(1e3*z, pf, label=lab)
+with open(AXIS, "w", newline="") as fh:
+    w = csv.DictWriter(fh, ["case", "t", "far", "intercept", "near"])
+    w.writeheader()
+    w.writerows(kept[c] for c in sorted(kept))
 zz = np.linspace(0.03, 0.11, 20)
 c0 = cfar if cfar is not None else 0.0
 plt.plot(1e3*zz, c0 + 3856*zz, "k:", lw=1.2, label="slope 3856 Pa/m (paper, far), same intercept as the far fit")
@@ -239,7 +254,12 @@ zn = np.linspace(0, 0.01, 5)
 plt.plot(1e3*zn, 58010*zn, "k--", lw=0.8, label="slope 58010 Pa/m (paper, near)")
 plt.xlabel("z [mm]"); plt.ylabel("pf [Pa]"); plt.legend(fontsize=7)
 plt.title("Row 1, d 538 um, 12 L/min: pf on the axis (Fig. 3b)", fontsize=9)
-plt.tight_layout(); plt.savefig(os.path.join(here, "fig3b_pf_axis.png"), dpi=120); plt.close()
+plt.tight_layout()
+if missing:
+    print("post.py: fig3b_pf_axis.png left as it is: no runs/ folder for", " ".join(missing))
+else:
+    plt.savefig(os.path.join(here, "fig3b_pf_axis.png"), dpi=120)
+plt.close()
 out.append("")
 
 open(os.path.join(here, "tables.md"), "w").write("\n".join(out) + "\n")
