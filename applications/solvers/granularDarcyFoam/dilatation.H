@@ -14,11 +14,12 @@ if (dilatant)
     const tmp<volScalarField> tI(rheology->I(gammaDot, p));
     const tmp<volScalarField> tIn(dilatancy->rateLawI(tI()));
     const volScalarField& In = tIn();
+    const tmp<volScalarField> tG(dilatancy->rateLawShearRate(gammaDot));
     const tmp<volScalarField> tS
     (
         dilatancy->dilatationRate
         (
-            gammaDot, packingPtr(), In, alpha1, runTime.deltaTValue()
+            tG(), packingPtr(), In, alpha1, runTime.deltaTValue()
         )
     );
     const scalar w =

@@ -152,7 +152,8 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
     if (nonlocalLength_ > 0)
     {
         os  << "    I of the rate law filtered over nonlocalLength "
-            << nonlocalLength_ << " m" << nl;
+            << nonlocalLength_ << " m"
+            << (nonlocalShearRate_ ? ", and its |gammaDot|" : "") << nl;
     }
 }
 
