@@ -27,9 +27,6 @@ analytical model (Eq. 1 for an open top, Eq. 23 otherwise).
            I of the rate law filtered over l = 0.5, 1, 2 mm (nonlocalLength)
   nlcal  : l = 2 mm: the open top at b 0.7, 1, 1.4 (the calibration of b)
   nlmesh : l = 2 mm, b 1.1: open top, 12 and 24 L/min on the three axi meshes
-  nlg    : the rate law's |gammaDot| filtered too (nonlocalShearRate), l NLG_L
-           (2 mm), b NLG_B (1.1): open / 12 / 24 L/min on the three axi
-           meshes; nlgcal: the open top at dx 1 mm for b in NLG_BS
   ksens  : K = 1, 2, 16 at b 0.7: open top, 12 and 24 L/min (axi dx 1 mm)
   kmesh  : K = 1 at 12 L/min on the axi dx 2 and 0.5 mm meshes
   mesh3Dfine: row 1 in 3D on dx/refine 2/1 mm: open top, 6, 12, 24 L/min
@@ -299,25 +296,6 @@ if "nlmesh" in want:
             jobs.append(dict(name=f"nl2b{bn:g}-row1-{tag}-dx{dx}", row="row1", qlpm=q,
                              top_bc=tb, coeffs=dict(b=bn, nonlocalLength=2e-3),
                              perm=MACDONALD, endTime=0.3, args=("-dx", str(dx))))
-if "nlg" in want or "nlgcal" in want:
-    # the rate law's |gammaDot| filtered too (nonlocalShearRate), over
-    # NLG_L (2 mm): at the orifice's lip the cell's shear rate grows as
-    # 1/dx. nlgcal: the open top at dx 1 mm for b in NLG_BS; nlg: b NLG_B,
-    # open / 12 / 24 L/min on the three axi meshes
-    lg = float(os.environ.get("NLG_L", "2e-3"))
-    co = dict(nonlocalLength=lg, nonlocalShearRate="yes")
-    if "nlgcal" in want:
-        for b in os.environ.get("NLG_BS", "0.7,1.5").split(","):
-            jobs.append(dict(name=f"nlg{lg*1e3:g}-b{b}-row1-open", row="row1", qlpm=0,
-                             top_bc="open", coeffs=dict(co, b=b), perm=MACDONALD,
-                             endTime=0.3))
-    if "nlg" in want:
-        bg = os.environ.get("NLG_B", "1.1")
-        for tag, q, tb in (("open", 0, "open"), ("q12", 12, "inject"), ("q24", 24, "inject")):
-            for dx in (2, 1, 0.5):
-                jobs.append(dict(name=f"nlg{lg*1e3:g}b{bg}-row1-{tag}-dx{dx}", row="row1",
-                                 qlpm=q, top_bc=tb, coeffs=dict(co, b=bg), perm=MACDONALD,
-                                 endTime=0.3, args=("-dx", str(dx))))
 if "gap" in want:
     # the thin boxes without air: cells across the 3.5 mm gap (and the slot)
     # 3 (the tutorials' refine 1.5 mm: open-row4/5-*), 4 (refine 1) and 5

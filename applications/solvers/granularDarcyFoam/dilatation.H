@@ -14,12 +14,11 @@ if (dilatant)
     const tmp<volScalarField> tI(rheology->I(gammaDot, p));
     const tmp<volScalarField> tIn(dilatancy->rateLawI(tI()));
     const volScalarField& In = tIn();
-    const tmp<volScalarField> tG(dilatancy->rateLawShearRate(gammaDot));
     const tmp<volScalarField> tS
     (
         dilatancy->dilatationRate
         (
-            tG(), packingPtr(), In, alpha1, runTime.deltaTValue()
+            gammaDot, packingPtr(), In, alpha1, runTime.deltaTValue()
         )
     );
     const scalar w =

@@ -152,8 +152,7 @@ void Foam::dilatancyModels::PailhaPouliquen::writeData(Ostream& os) const
     if (nonlocalLength_ > 0)
     {
         os  << "    I of the rate law filtered over nonlocalLength "
-            << nonlocalLength_ << " m"
-            << (nonlocalShearRate_ ? ", and its |gammaDot|" : "") << nl;
+            << nonlocalLength_ << " m" << nl;
     }
 }
 

@@ -79,14 +79,6 @@ Foam::dilatancyModel::dilatancyModel
     nonlocalLength_ = checkedEntries::getOrDefault(coeffs_,
         "nonlocalLength", dimLength, 0,
         checkedEntries::nonNegative()).value();
-    nonlocalShearRate_ = coeffs_.getOrDefault<bool>("nonlocalShearRate", false);
-    if (nonlocalShearRate_ && nonlocalLength_ <= 0)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "nonlocalShearRate in " << coeffs_.name()
-            << " filters over nonlocalLength: give nonlocalLength > 0 [m]"
-            << exit(FatalIOError);
-    }
     tensionViscosity_ = checkedEntries::getOrDefault(coeffs_,
         "tensionViscosity", dimPressure*dimTime, 0,
         checkedEntries::nonNegative()).value();
@@ -200,46 +192,6 @@ Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::rateLawI
     Il.primitiveFieldRef() = min(max(Il.primitiveField(), scalar(0)), Isat);
     Il.correctBoundaryConditions();
     return tIl;
-}
-
-
-Foam::tmp<Foam::volScalarField> Foam::dilatancyModel::rateLawShearRate
-(
-    const volScalarField& gammaDot
-) const
-{
-    if (!nonlocalShearRate_)
-    {
-        return tmp<volScalarField>(gammaDot);
-    }
-    tmp<volScalarField> tG
-    (
-        new volScalarField
-        (
-            IOobject("gammaDotNonlocal", gammaDot.time().timeName(),
-                gammaDot.mesh()),
-            gammaDot.mesh(),
-            dimensionedScalar(gammaDot.dimensions(), Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
-    );
-    volScalarField& G = tG.ref();
-    volScalarField g("magGammaDot", mag(gammaDot));
-    fvScalarMatrix GEqn
-    (
-        fvm::Sp(dimensionedScalar("one", dimless, 1.0), G)
-      - fvm::laplacian
-        (
-            dimensionedScalar("l2", sqr(dimLength), sqr(nonlocalLength_)),
-            G
-        )
-     ==
-        g
-    );
-    GEqn.solve(gammaDot.mesh().solverDict("Inonlocal"));
-    G.primitiveFieldRef() = max(G.primitiveField(), scalar(0));
-    G.correctBoundaryConditions();
-    return tG;
 }
 
 

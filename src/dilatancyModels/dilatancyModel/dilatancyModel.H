@@ -117,10 +117,6 @@ protected:
         //  number of the rate law [m]; 0: local (no filter)
         scalar nonlocalLength_;
 
-        //- Does the rate law's |gammaDot| go through the same filter?
-        //  (nonlocalShearRate, default no)
-        bool nonlocalShearRate_;
-
         //- Viscosity zeta [Pa s] of the separation of grains in tension:
         //  where p < 0 they dilate at alpha (-p)/zeta; 0: off
         scalar tensionViscosity_;
@@ -287,16 +283,6 @@ public:
             //  Inonlocal of system/fvSolution)
             tmp<volScalarField> rateLawI(const volScalarField& I) const;
 
-            //- The strain rate the rate law multiplies tan(psi) by:
-            //  |gammaDot| itself (a reference), or with nonlocalShearRate
-            //  the solution of the same Helmholtz filter over
-            //  nonlocalLength, which bounds the rate at the orifice's lip,
-            //  where the cell's shear rate grows as 1/dx
-            tmp<volScalarField> rateLawShearRate
-            (
-                const volScalarField& gammaDot
-            ) const;
-
             //- Dilation rate of the granular share of a cell over a time
             //  step, alpha div(u_p) [1/s]: the mixture divergence
             tmp<volScalarField> dilatationRate
@@ -317,8 +303,7 @@ public:
                 {
                     "dilatationRelaxationTime", "poreGasSource",
                     "localPermeability", "permeabilityDilation",
-                    "nonlocalLength", "nonlocalShearRate",
-                    "tensionViscosity"
+                    "nonlocalLength", "tensionViscosity"
                 }
             );
         }
