@@ -7,8 +7,21 @@ them.
     c.check(abs(x - 1) < 1e-6, "x is one", "x = %g" % x)
     c.close(q, 0.104, 0.01, "Q against the hand value")
     sys.exit(c.status())
+
+A test that runs OpenFOAM calls foam_environment(__file__) first: without
+the environment it runs itself again under the project's etc/bashrc.
 """
+import os
 import sys
+
+
+def foam_environment(script, top):
+    """Re-execute script (with its arguments) under top/etc/bashrc unless
+    the OpenFOAM environment is already there."""
+    if "FOAM_ETC" not in os.environ:
+        os.execvp("bash", ["bash", "-c", '. "%s/etc/bashrc" && exec "%s" "$@"'
+                           % (top, os.path.abspath(script)), "run"]
+                  + sys.argv[1:])
 
 
 class Checks:
