@@ -86,12 +86,37 @@ void Foam::fv::slopeForce::addSup
 
 bool Foam::fv::slopeForce::read(const dictionary& dict)
 {
-    if (option::read(dict))
+    if (!option::read(dict))
+    {
+        return false;
+    }
+    // OpenFOAM's own reading of the entry, its errors (a missing entry, a
+    // wrong dimension set, a word for a number) turned into one clean stop
+    // naming the file and the keyword, without a stack trace
+    const bool throwingIO = FatalIOError.throwExceptions();
+    const bool throwing = FatalError.throwExceptions();
+    string why;
+    try
     {
         a_ = dimensionedVector("acceleration", dimAcceleration, coeffs_);
-        return true;
     }
-    return false;
+    catch (const Foam::error& err)
+    {
+        why = err.message();
+    }
+    FatalIOError.throwExceptions(throwingIO);
+    FatalError.throwExceptions(throwing);
+    if (why.size() || !std::isfinite(mag(a_.value())))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "slopeForce " << name_ << ": entry 'acceleration' in "
+            << coeffs_.name() << ": "
+            << (why.size() ? why : string("not a finite vector"))
+            << nl << "    expected 'acceleration (ax ay az);' or"
+            << " 'acceleration " << dimAcceleration << " (ax ay az);' [m/s2],"
+            << " e.g. (g sin(theta) 0 0)" << exit(FatalIOError);
+    }
+    return true;
 }
 
 
