@@ -42,6 +42,18 @@ def times(case):
     return [name for _, name in sorted(ts)]
 
 
+def change(case):
+    """max |du| between the last two time directories of case, relative to
+    the surface velocity (None with fewer than three)"""
+    from foamfields import read_internal
+    ts = times(case)
+    if len(ts) < 3:
+        return None
+    u0 = read_internal(os.path.join(case, ts[-2], "U"))[:, 0]
+    u1 = read_internal(os.path.join(case, ts[-1], "U"))[:, 0]
+    return np.max(np.abs(u1 - u0))/np.max(np.abs(u1))
+
+
 def setup(case):
     """constant/g and constant/fvOptions for theta"""
     p = os.path.join(case, "constant", "g")
@@ -62,14 +74,11 @@ def main():
         setup(sys.argv[2])
         sys.exit(0)
     if sys.argv[1] == "steady":
-        from foamfields import read_internal
         case, tol = sys.argv[2], float(sys.argv[3])
-        ts = times(case)
-        if len(ts) < 3:
+        ch = change(case)
+        if ch is None:
             sys.exit(1)
-        u0 = read_internal(os.path.join(case, ts[-2], "U"))[:, 0]
-        u1 = read_internal(os.path.join(case, ts[-1], "U"))[:, 0]
-        ch = np.max(np.abs(u1 - u0))/np.max(np.abs(u1))
+        ts = times(case)
         print(f"{case}: t {ts[-2]} -> {ts[-1]} s, max change {100*ch:.4f} % of u_surface")
         sys.exit(0 if ch < tol else 1)
     if sys.argv[1] == "init":
