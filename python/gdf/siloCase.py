@@ -69,6 +69,11 @@ Material and gas, SI units
                         paper none]
   -dilatancyCoeffs <k=v,...>  entries of its <name>Coeffs [the model's
                         defaults], e.g. K=4,phiMin=0.3 (or 'K 4; phiMin 0.3;')
+  -emptyAnnulus <k>     Beverloo's empty annulus: the grains leave through
+                        D - k d only, the gas through the whole orifice
+                        (siloMesh -rim k d/2; the axi wedge with
+                        blockMesh); k 1.5 for spheres (Nedderman et al.
+                        1982) [none]
   -top inject|open      top boundary of the gas: air injected at -Qair (0:
                         closed), or open to the atmosphere (p_f = 0) [inject]
   -silo <preset>        Table I preset of the analytical block [nearest]
@@ -129,6 +134,7 @@ CASE_OPTS = {  # name: (type, default)
     "writeInterval": (float, None), "case": (str, "."),
     "rhoF": (float, 1.2), "etaF": (float, 1.8e-5), "etaMax": (float, None),
     "analytical": (str, None), "steadyStop": (str, ""),
+    "emptyAnnulus": (float, None),
 }
 # What -continue may change: values read from system/siloParameters only,
 # which fit the mesh, the fill and the fields of the results
@@ -387,6 +393,15 @@ def derive(c, meshargs):
     elif c["thickness"] is not None:
         raise CaseError("-thickness is for -variant 2D or quasi2D")
     margs += ["-dim", VARIANTS[variant]]
+    if c["emptyAnnulus"] is not None:
+        if "-rim" in margs:
+            raise CaseError("-emptyAnnulus and -rim: give one (-rim is the "
+                            "rim's width in mm, -emptyAnnulus k makes it "
+                            "k d/2)")
+        if not 0 <= c["emptyAnnulus"] <= 5:
+            raise CaseError("-emptyAnnulus %g: valid range [0, 5] (Beverloo's"
+                            " k, about 1.5 for spheres)" % c["emptyAnnulus"])
+        margs += ["-rim", "%.10g" % (c["emptyAnnulus"] * c["d"] / 2 * 1e3)]
     try:
         p = mesh.validate(mesh.parse_args(margs))
     except mesh.ParamError as err:
@@ -445,7 +460,9 @@ def derive(c, meshargs):
         "scale": scale, "fill": fill, "endTime": c["endTime"],
         "maxCo": c["maxCo"], "steadyStop": stop,
         "writeInterval": wi, "orificeCentre": centre,
-        "orificeRadius": D / 2, "probeStart": probe[0], "probeEnd": probe[1],
+        "orificeRadius": D / 2,
+        "orificePatches": ("orifice", "orificeRim") if p["rim"] > 0
+        else ("orifice",), "probeStart": probe[0], "probeEnd": probe[1],
         "probePoints": probe[2], "analytical": analytical,
     }
     if shape.thickness:
@@ -498,6 +515,8 @@ COMMENTS = {
     "fill": "fill height [m]",
     "orificeCentre": "orifice centre [m]",
     "orificeRadius": "orificeZone sphere radius D/2 [m]",
+    "orificePatches": "the orifice's patches: orifice and its grain-free "
+    "rim orificeRim (-emptyAnnulus)",
     "probeStart": "axis probe line (axi: just off the axis) [m]",
     "wallFrictionGap": "quasi2D: gap of the Eq. 14 wall friction = T [m]",
     "dilatancyModel": "none | PailhaPouliquen",

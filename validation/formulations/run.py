@@ -33,7 +33,7 @@ GP = "constant/granularProperties"
 LPM = 1/60000.0          # 1 L/min in m3/s
 
 # formulation: (description, edits of constant/granularProperties[,
-# siloCase options])
+# siloCase options[, {variant: the orifice cell sizes of its mesh series}]])
 FORMULATIONS = {
     "rate": ("rateDilatancy, PailhaPouliquen, lag 3 ms (the tutorials')",
              []),
@@ -59,12 +59,27 @@ FORMULATIONS = {
                   (GP, "muICoeffs", None),
                   (GP, "nonlocalFluidityCoeffs",
                    "{ A 0.48; muS 0.3819; mu2 0.6435; I0 0.279; }")]),
+    "annulus": ("rateDilatancy with Beverloo's empty annulus: the grains "
+                "leave through D - k d, k 1.5 (Nedderman et al. 1982), the "
+                "gas through D (siloCase -emptyAnnulus 1.5; axi only)",
+                [], ["-emptyAnnulus", "1.5"],
+                # the rim (k d/2: 0.4035 mm at d 538 um) in 4, 2 and 1
+                # cells: a refinement family of the rim's own lip too
+                {"axi": lambda opts: rim_cells(opts, 1.5)}),
 }
+
+
+def rim_cells(opts, k):
+    """Orifice cell sizes [mm] that put the rim k d/2 in 4, 2 and 1 cells
+    (a hair over w/n, so that ceil(w/size) is n)."""
+    d = float(opts[opts.index("-d") + 1]) if "-d" in opts else 538e-6
+    w = k * d / 2 * 1e3
+    return [float("%.4g" % (w / n * (1 + 1e-4))) for n in (4, 2, 1)]
 # b of the predictions, from the calibration (post.py prints it); implicit
 # and frictional take the rate law's 0.8: their own open-top series did not
 # converge (implicit b 0.7) or did not finish (frictional)
 CALIBRATED = {"rate": 0.8, "gasPhib": 0.775, "column": 0.54, "implicit": 0.8,
-              "frictional": 0.8, "fluidity": 0.61}
+              "frictional": 0.8, "fluidity": 0.61, "annulus": 0.29}
 
 # mesh series: (variant, dx, [refine fine..coarse], mesher)
 AXI = ("axi", 2, [0.25, 0.5, 1], "blockMesh")
@@ -112,6 +127,8 @@ def case_runs(form, point, b):
         + list(FORMULATIONS[form][2] if len(FORMULATIONS[form]) > 2 else [])
     out = []
     extra = os.environ.get("EXTRA", "").split()
+    if len(FORMULATIONS[form]) > 3 and variant in FORMULATIONS[form][3]:
+        refines = FORMULATIONS[form][3][variant](opts)
     if os.environ.get("REFINES"):
         refines = [float(v) for v in os.environ["REFINES"].split(",")]
     for rf in refines:

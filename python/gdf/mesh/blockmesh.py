@@ -9,7 +9,8 @@ import sys
 from ..tools import run
 from .foam import FOAM_HEADER
 
-PATCH_ORDER = ("walls", "frontAndBack", "orifice", "top", "front", "back")
+PATCH_ORDER = ("walls", "frontAndBack", "orifice", "orificeRim", "top",
+               "front", "back")
 
 
 def block_mesh_dict(shape, p):
@@ -91,8 +92,7 @@ def block_mesh_dict(shape, p):
                     elif p["frontAndBack"] and side in ("y0", "y1"):
                         name = "frontAndBack"
                     elif side == orifice_side:
-                        name = "orifice" if shape.in_orifice(
-                            p, xc[i], yc[j], zc[k]) else "walls"
+                        name = shape.orifice_patch(p, xc[i], yc[j], zc[k])
                     else:
                         name = "walls"
                     patches[name].append(f)
@@ -118,7 +118,7 @@ def block_mesh_dict(shape, p):
 def patch_types(p):
     """OpenFOAM type of each of siloMesh's patches."""
     return {"walls": "wall", "frontAndBack": "wall", "orifice": "patch",
-            "top": "patch",
+            "orificeRim": "patch", "top": "patch",
             "front": "empty" if p["dim"] == "2" else "wedge",
             "back": "empty" if p["dim"] == "2" else "wedge"}
 

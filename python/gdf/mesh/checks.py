@@ -29,10 +29,14 @@ def check_report(text):
     return g
 
 
-def orifice_area(case):
-    """Orifice patch area [m^2] from an ASCII polyMesh (None if binary)."""
+def orifice_area(case, p):
+    """Orifice patch area [m^2] from an ASCII polyMesh (None if binary),
+    with its grain-free rim (siloMesh -rim) if any."""
     try:
-        return polymesh.patch_area(case, "orifice")
+        a = polymesh.patch_area(case, "orifice")
+        if p.get("rim", 0) > 0:
+            a += polymesh.patch_area(case, "orificeRim")
+        return a
     except Exception:
         return None
 
@@ -41,7 +45,7 @@ def check(case, shape, p):
     """Run checkMesh in case and print the report; returns (ok, figures)."""
     rc, log = run(["checkMesh"], case, "log.siloMesh.checkMesh", header=True)
     g = check_report(log)
-    a = orifice_area(case)
+    a = orifice_area(case, p)
     aa = shape.mesh_orifice_area(p)
     hexpc = 100.0 * g["hex"] / g["cells"] if g["cells"] else 0.0
     print("  cells            %s (%.1f %% hexahedra)" % (g["cells"], hexpc))
@@ -52,5 +56,7 @@ def check(case, shape, p):
     if a is not None:
         print("  orifice area     %.6g mm^2 (analytic %.6g, %+.3f %%)%s"
               % (a * 1e6, aa, 100.0 * (a * 1e6 - aa) / aa,
-                 " (outlet column)" if p["outlet"] > 0 else ""))
+                 " (outlet column)" if p["outlet"] > 0 else
+                 " (with its grain-free rim %g mm)" % p["rim"]
+                 if p.get("rim", 0) > 0 else ""))
     return rc == 0 and g["ok"], g

@@ -51,6 +51,11 @@ Geometry
                         is interior, so the grains fall out through it
                         and the gas leaves through the falling jet; not
                         with -tet or a lateral disk        [0: none]
+  -rim <mm>             a grain-free rim inside the orifice edge, this
+                        wide: its faces are the patch orificeRim, which
+                        lets the gas out but not the grains (Beverloo's
+                        empty annulus, k d/2: siloCase -emptyAnnulus);
+                        the axi wedge with blockMesh       [0: none]
   -tet                  gmsh: tetrahedra (OpenCASCADE, true round/curved
                         orifice edges) instead of extruded hexahedra
   -frontAndBack         3D box (gmsh or blockMesh): the y = +-T/2 walls
@@ -96,7 +101,7 @@ OPTS = {  # name: (type, default)
     "D": (float, 10.0), "W": (float, None), "zo": (float, 20.0),
     "dx": (float, 3.0), "refine": (float, None), "ratio": (float, 1.2),
     "mesher": (str, None), "dim": (str, "3"), "thickness": (float, None),
-    "outlet": (float, 0.0), "case": (str, "."),
+    "outlet": (float, 0.0), "rim": (float, 0.0), "case": (str, "."),
 }
 # each shape's own options (Shape.options: name -> (type, default, unit,
 # help)), refused with any other shape
@@ -181,6 +186,10 @@ def validate(p):
         raise ParamError("-outlet %g: valid range >= 0 (0: none)"
                          % p["outlet"])
 
+    if not 0 <= p["rim"] < p["D"] / 2:
+        raise ParamError("-rim %g: valid range [0, D/2) = [0, %g) (0: none)"
+                         % (p["rim"], p["D"] / 2))
+
     if p["W"] is None:
         p["W"] = shape.default_W(p)
     if p["type"] == "disk":
@@ -211,6 +220,13 @@ def validate(p):
                          "+-T/2 walls become the wall patch frontAndBack"
                          % "|".join(n for n, s in SHAPES.items()
                                     if s.thickness))
+    if p["rim"] > 0 and not (dim == "axi" and p["mesher"] == "blockMesh"
+                             and p["outlet"] == 0):
+        raise ParamError("-rim: the grain-free rim is built for the axi "
+                         "wedge with -mesher blockMesh and no -outlet only "
+                         "(got -dim %s -mesher %s%s)"
+                         % (dim, p["mesher"], " -outlet %g" % p["outlet"]
+                            if p["outlet"] > 0 else ""))
     if p["outlet"] > 0:
         if p["tet"] or (p["orifice"] == "lateral" and p["type"] == "disk"
                         and dim == "3"):

@@ -164,6 +164,12 @@ class Shape:
 
     # -------------------------------------------------------- mesh routes
 
+    def orifice_patch(self, p, x, y, z):
+        """blockMesh: the patch of a face on the orifice's side of the
+        block at (x, y, z): orifice (orificeRim in a grain-free rim,
+        siloMesh -rim) or walls."""
+        return "orifice" if self.in_orifice(p, x, y, z) else "walls"
+
     def in_orifice(self, p, x, y, z):
         """Whether the point (a face centre on the orifice's wall, or a
         block centre of the outlet column) lies inside the orifice's

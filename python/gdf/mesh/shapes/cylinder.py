@@ -116,6 +116,11 @@ class Cylinder(Shape):
         # blockMesh meshes the cylinder as the axi wedge: x is the radius
         return x < p["D"] / 2
 
+    def orifice_patch(self, p, x, y, z):
+        if p["rim"] > 0 and p["D"] / 2 - p["rim"] < x < p["D"] / 2:
+            return "orificeRim"
+        return Shape.orifice_patch(self, p, x, y, z)
+
     def block_axes(self, p):
         """The 5-degree wedge: vertices at (x cos 2.5deg, -/+ x sin 2.5deg,
         z); the axis vertices collapse."""
@@ -124,7 +129,13 @@ class Cylinder(Shape):
         R, D, H = p["L"] / 2, p["D"], p["H"]
         rf, dx, r = p["refine"], p["dx"], p["ratio"]
         X, Y, Z = Axis(), Axis(), Axis()
-        X.add(0, D / 2, uniform_sizes(D / 2, rf))
+        w = p["rim"]
+        if w > 0:
+            # the rim's inner edge is a mesh line on every mesh
+            X.add(0, D / 2 - w, uniform_sizes(D / 2 - w, rf))
+            X.add(D / 2 - w, D / 2, uniform_sizes(w, rf))
+        else:
+            X.add(0, D / 2, uniform_sizes(D / 2, rf))
         X.add(D / 2, R, graded_sizes(R - D / 2, rf, dx, r))
         Y.add(-1, 1, [2])
         if p["outlet"] > 0:
