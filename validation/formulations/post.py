@@ -16,7 +16,7 @@ sys.path.insert(0, os.path.join(here, "..", "..", "python"))
 from gdf.convergence import richardson  # noqa: E402
 from gdf import records  # noqa: E402
 sys.path.insert(0, here)
-from run import FORMULATIONS, POINTS, CALIBRATED  # noqa: E402
+from run import FORMULATIONS, POINTS, CALIBRATED, case_runs  # noqa: E402
 
 TARGET = {"row1-open": "calibration", "row1-closed": "10 %",
           "row4-open": "20 %", "row5-open": "20 %"}
@@ -89,10 +89,66 @@ def rows():
     return out
 
 
+def protocol_refines(form, point):
+    """The orifice cell sizes of the point's mesh series in the protocol
+    (run.py without REFINES): the meshes a verdict is judged on."""
+    saved = os.environ.pop("REFINES", None)
+    try:
+        return [info["refine"] for _, _, _, info, _ in
+                case_runs(form, point, 0.5)]
+    finally:
+        if saved is not None:
+            os.environ["REFINES"] = saved
+
+
+# Series judged on other meshes than run.py's: row 1 in 3D on the finer
+# series run with REFINES=0.71,0.5,0.35 and the 0.2 % stop (the one
+# siloMeshStudy -refineOnly gives; the protocol's 2 / 1.41 / 1 mm are not
+# in the asymptotic range)
+SERIES = {("rate", "row1-3D-12", 0.8): [0.35, 0.5, 0.71]}
+
+
+def on_series(r, form, point):
+    hs = SERIES.get((form, point, float(r["b"]))) \
+        or protocol_refines(form, point)
+    return any(abs(r["refine"] - h) < 1e-9*h for h in hs)
+
+
 def series(rs, form, point, b):
+    """The runs of the point's protocol series (finer meshes run with
+    REFINES are tabulated apart: finer_table)."""
     s = [r for r in rs if r["form"] == form and r["point"] == point
-         and abs(float(r["b"]) - b) < 1e-9]
+         and abs(float(r["b"]) - b) < 1e-9 and on_series(r, form, point)]
     return sorted(s, key=lambda r: r["refine"])
+
+
+def finer_table(rs):
+    """Runs on meshes beyond a point's series (REFINES), each beside its
+    series: the protocol's verdict is not judged on them."""
+    extra = [r for r in rs if r["point"] in POINTS and r["form"] in
+             FORMULATIONS and not on_series(r, r["form"], r["point"])]
+    if not extra:
+        return []
+    out = ["## Off the series: other meshes (REFINES)", "",
+           "Runs on orifice cells other than a point's series (finer ones, "
+           "mostly), next to the series' values (fine / medium / coarse); "
+           "the verdicts above are judged on the series only. See the "
+           "README, \"Below a quarter grain\".", "",
+           "| formulation | point | b | series | other meshes (refine: Q "
+           "against the model) |", "| --- | --- | --- | --- | --- |"]
+    keys = sorted({(r["form"], r["point"], float(r["b"])) for r in extra})
+    for form, point, b in keys:
+        ser = series(rs, form, point, b)
+        fin = sorted((r for r in extra if (r["form"], r["point"],
+                                           float(r["b"])) == (form, point, b)),
+                     key=lambda r: r["refine"])
+        out.append("| %s | %s | %g | %s | %s |" % (
+            form, point, b, " / ".join(pct(r["Q"], r["ref"]) for r in ser),
+            ", ".join("%g mm: %s%s" % (r["refine"], pct(r["Q"], r["ref"]),
+                                        "" if r["found"] == "yes"
+                                        else " (not steady)")
+                      for r in fin)))
+    return out + [""]
 
 
 def judge(s):
@@ -179,7 +235,13 @@ def readme_block(rs, form="rate"):
         if lim and tgt.endswith("%"):
             met = " (met)" if abs(j["limit"]/ref - 1) <= float(tgt[:-2])/100 \
                 else " (**missed**)"
-        default = s[0] if POINTS[point][2][0] == "axi" else s[-1]
+        # the tutorial's own mesh: axi the finest of the protocol's series,
+        # 3D its coarsest (the tutorials' dx/refine)
+        hs = protocol_refines(form, point)
+        h0 = min(hs) if POINTS[point][2][0] == "axi" else max(hs)
+        default = ([r for r in rs if r["form"] == form and r["point"] == point
+                    and abs(float(r["b"]) - b) < 1e-9
+                    and abs(r["refine"] - h0) < 1e-9*h0] or [s[0]])[0]
         how = j["verdict"].replace("not converged: ", "") + ("" if math.isnan(j["gci"])
                               else ", GCI %.1f %%" % (100*j["gci"]))
         out.append("| %s | %s | %s | %s (dx/refine %g/%g mm) | %s%s |" % (
@@ -406,6 +468,7 @@ def main():
                         f("intercept", INTERCEPT_REF),
                         "%.3f" % d["phio"] if "phio" in d else "-"))
                 out.append("")
+    out += finer_table(rs)
     out += cost_table(rs)
     out += stability_tables()
     open(os.path.join(here, "tables.md"), "w").write("\n".join(out) + "\n")

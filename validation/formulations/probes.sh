@@ -1,0 +1,146 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# Single runs of the main tutorial's silo (tutorials/cylinderBottomDisk/axi,
+# row 1 of Table I) that probe what the formulations' mesh series do not
+# show: meshes finer than the series', other time steps, longer runs, and
+# one change at a time to the empty-annulus formulation (issue 24).  Each
+# probe is the tutorial's Allrun with the options below, in
+# runs/probe-NAME (git-ignored); `report` writes probes.md from the runs.
+#
+#   validation/formulations/probes.sh NAME ...   run these probes
+#   validation/formulations/probes.sh all        run every probe (about
+#                                                40 min on 2 cores)
+#   validation/formulations/probes.sh list       the probes and options
+#   validation/formulations/probes.sh report     probes.md from the runs
+#------------------------------------------------------------------------------
+here=$(cd "${0%/*}" && pwd)
+top=$(cd "$here/../.." && pwd)
+. "$top/etc/bashrc"
+runs=$here/runs
+
+Q12="-Qair 2e-4"
+OPEN="-top open -Qair 0"
+B="-dilatancyCoeffs b=0.29"
+EA="-emptyAnnulus 1.5"
+AN="$B $EA"
+# name | options of the tutorial's Allrun | what it probes
+PROBES="
+rate-12-r0.125|$Q12 -refine 0.125|default, finer mesh
+rate-12-r0.0625|$Q12 -refine 0.0625|default, finer mesh
+rate-12-r0.03125|$Q12 -refine 0.03125|default, finer mesh
+rate-open-r0.125|$OPEN -refine 0.125|default open top, finer mesh
+rate-open-r0.0625|$OPEN -refine 0.0625|default open top, finer mesh
+rate-12-r0.25-co0.1|$Q12 -maxCo 0.1|default mesh, half the time step
+rate-12-r0.25-co0.05|$Q12 -maxCo 0.05|default mesh, a quarter of it
+rate-12-r0.125-co0.4|$Q12 -refine 0.125 -maxCo 0.4|refine 0.125, twice the time step
+rate-12-r0.125-co0.1|$Q12 -refine 0.125 -maxCo 0.1|refine 0.125, half the time step
+rate-12-r0.0625-co0.4|$Q12 -refine 0.0625 -maxCo 0.4|refine 0.0625, twice the time step
+rate-12-r0.25-long|$Q12 -endTime 0.3 -steadyStop enabled=no|default mesh run to 0.3 s
+rate-12-r0.125-long|$Q12 -refine 0.125 -endTime 0.3 -steadyStop enabled=no|refine 0.125 run to 0.3 s
+rate-12-r0.0625-long|$Q12 -refine 0.0625 -endTime 0.3 -steadyStop enabled=no|refine 0.0625 run to 0.3 s
+paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
+paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
+paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
+paper-12-r0.125-co0.1|$Q12 -model paper -refine 0.125 -maxCo 0.1|the paper's continuum, half the time step
+annulus-12-r0.05045|$Q12 $AN -refine 0.05045|annulus, the rim in 8 cells
+annulus-12-noslip-r0.2018|$Q12 $AN -refine 0.2018 -rimU noSlip|annulus, rim noSlip
+annulus-12-noslip-r0.1009|$Q12 $AN -refine 0.1009 -rimU noSlip|annulus, rim noSlip
+norim-12-r0.4035|$Q12 -dilatancyCoeffs b=0.29 -refine 0.4035|b 0.29 without the annulus
+norim-12-r0.2018|$Q12 -dilatancyCoeffs b=0.29 -refine 0.2018|b 0.29 without the annulus
+norim-12-r0.1009|$Q12 -dilatancyCoeffs b=0.29 -refine 0.1009|b 0.29 without the annulus
+lag30-12-r0.4035|$Q12 $B,dilatationRelaxationTime=0.03 $EA -refine 0.4035|annulus, lag 30 ms
+lag30-12-r0.2018|$Q12 $B,dilatationRelaxationTime=0.03 $EA -refine 0.2018|annulus, lag 30 ms
+lag30-12-r0.1009|$Q12 $B,dilatationRelaxationTime=0.03 $EA -refine 0.1009|annulus, lag 30 ms
+nl1d-12-r0.4035|$Q12 $B,nonlocalLength=5.38e-4 $EA -refine 0.4035|annulus, I filtered over d
+nl1d-12-r0.2018|$Q12 $B,nonlocalLength=5.38e-4 $EA -refine 0.2018|annulus, I filtered over d
+nl1d-12-r0.1009|$Q12 $B,nonlocalLength=5.38e-4 $EA -refine 0.1009|annulus, I filtered over d
+nl2mm-12-r0.4035|$Q12 $B,nonlocalLength=2e-3 $EA -refine 0.4035|annulus, I filtered over 2 mm
+nl2mm-12-r0.2018|$Q12 $B,nonlocalLength=2e-3 $EA -refine 0.2018|annulus, I filtered over 2 mm
+nl2mm-12-r0.1009|$Q12 $B,nonlocalLength=2e-3 $EA -refine 0.1009|annulus, I filtered over 2 mm
+nl2mm-open-r0.4035|$OPEN $B,nonlocalLength=2e-3 $EA -refine 0.4035|annulus open top, I filtered over 2 mm
+nl2mm-open-r0.2018|$OPEN $B,nonlocalLength=2e-3 $EA -refine 0.2018|annulus open top, I filtered over 2 mm
+nl2mm-open-r0.1009|$OPEN $B,nonlocalLength=2e-3 $EA -refine 0.1009|annulus open top, I filtered over 2 mm
+phiMin45-12-r0.4035|$Q12 $B,phiMin=0.45 $EA -refine 0.4035|annulus, phiMin 0.45
+phiMin45-12-r0.2018|$Q12 $B,phiMin=0.45 $EA -refine 0.2018|annulus, phiMin 0.45
+phiMin45-12-r0.1009|$Q12 $B,phiMin=0.45 $EA -refine 0.1009|annulus, phiMin 0.45
+darcy-12-r0.4035|$Q12 $AN -gasModel Darcy -refine 0.4035|annulus, Darcy's law
+darcy-12-r0.2018|$Q12 $AN -gasModel Darcy -refine 0.2018|annulus, Darcy's law
+darcy-12-r0.1009|$Q12 $AN -gasModel Darcy -refine 0.1009|annulus, Darcy's law
+"
+
+probe_line() { echo "$PROBES" | grep "^$1|"; }
+
+run_probe()
+{
+    local line opts case
+    line=$(probe_line "$1") || { echo "probes.sh: unknown probe '$1' (try list)" 1>&2; return 2; }
+    opts=$(echo "$line" | cut -d'|' -f2)
+    case=$runs/probe-$1
+    rm -rf "$case"; mkdir -p "$runs"
+    cp -r "$top/tutorials/cylinderBottomDisk/axi" "$case"
+    # -rimU noSlip: the rim's U condition noSlip instead of slip
+    local rimU=""
+    case "$opts" in *"-rimU noSlip"*) rimU=noSlip; opts=${opts/-rimU noSlip/} ;; esac
+    (
+        cd "$case" || exit 1
+        ./Allrun -prepare -mesher blockMesh $opts > log.Allrun 2>&1 || exit 1
+        [ -n "$rimU" ] && foamDictionary -entry boundaryField/orificeRim/type \
+            -set "$rimU" 0/U > /dev/null
+        granularDarcyFoam > log.granularDarcyFoam 2>&1
+    )
+    echo "$1: $(grep -h '^Q  ' "$case/postProcessing/orificeMassFlow/0/steadyFlow.dat" 2>/dev/null)"
+}
+
+report()
+{
+    {
+        echo "# Probes (generated by probes.sh report)"
+        echo
+        echo "Single runs of row 1 (axi wedge, dx 2 mm), each the main tutorial's Allrun with the options shown (\`probes.sh list\`); Q is orificeMassFlow's steady Q at its steady stop, or, for a run with the stop off, the mean Q_i of its last 0.05 s, against Eq. (23) at 12 L/min and Eq. (1) with the top open."
+        echo
+        echo "| probe | options | what it probes | Q [g/s] | against the model | steady stop |"
+        echo "| --- | --- | --- | --- | --- | --- |"
+        echo "$PROBES" | while IFS='|' read -r name opts what
+        do
+            [ -n "$name" ] || continue
+            f=$runs/probe-$name/postProcessing/orificeMassFlow/0/steadyFlow.dat
+            if [ -f "$f" ]
+            then
+                /usr/bin/python3 - "$f" "$name" "$opts" "$what" <<'EOF'
+import sys
+f, name, opts, what = sys.argv[1:]
+d = {}
+for l in open(f):
+    if l.startswith("#") or not l.strip():
+        continue
+    k, v = l.split()[:2]
+    d[k] = v
+q = float(d["Q"])
+stop = d.get("steadyStop", "")
+if "enabled=no" in opts:
+    # run to its end time: the mean Q_i of the last 0.05 s
+    import numpy as np
+    a = np.loadtxt(f.replace("steadyFlow.dat", "orificeMassFlow.dat"),
+                   comments="#")
+    t, qi = a[:, 0], a[:, 1]
+    q = qi[t > t.max() - 0.05].mean()
+    stop = "off: mean Q_i of %.2f-%.2f s" % (t.max() - 0.05, t.max())
+ref = float(d["Q0Model"] if "-top open" in opts else d["QModel"])
+print("| %s | `%s` | %s | %.2f | %+.1f %% | %s |"
+      % (name, opts.strip(), what, 1e3*q, 100*(q/ref - 1), stop))
+EOF
+            else
+                echo "| $name | \`$opts\` | $what | not run | | |"
+            fi
+        done
+    } > "$here/probes.md"
+    echo "wrote $here/probes.md"
+}
+
+case "$1" in
+list) echo "$PROBES" | sed '/^$/d' | tr '|' '\t' ;;
+report) report ;;
+all) for n in $(echo "$PROBES" | cut -d'|' -f1); do run_probe "$n"; done ;;
+"") sed -n '2,/^#---/p' "$0" | sed '$d'; exit 2 ;;
+*) for n in "$@"; do run_probe "$n" || exit $?; done ;;
+esac
