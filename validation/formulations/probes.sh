@@ -38,6 +38,9 @@ rate-12-r0.0625-co0.4|$Q12 -refine 0.0625 -maxCo 0.4|refine 0.0625, twice the ti
 rate-12-r0.25-long|$Q12 -endTime 0.3 -steadyStop enabled=no|default mesh run to 0.3 s
 rate-12-r0.125-long|$Q12 -refine 0.125 -endTime 0.3 -steadyStop enabled=no|refine 0.125 run to 0.3 s
 rate-12-r0.0625-long|$Q12 -refine 0.0625 -endTime 0.3 -steadyStop enabled=no|refine 0.0625 run to 0.3 s
+nl1d-rate-12-r0.25|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4|default with I filtered over d
+nl1d-rate-12-r0.125|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4 -refine 0.125|default with I filtered over d
+nl1d-rate-12-r0.0625|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4 -refine 0.0625|default with I filtered over d
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh

@@ -90,7 +90,8 @@ Usage
     Sources: K of order 1-5 (Pailha and Pouliquen 2009 fitted K = 4.09 to
     the dilatancy of glass beads under water); the clip 0.4 is SedFoam's.
     b is the one coefficient calibrated in this project, on one case and on
-    its mesh-converged solution: 0.8 makes row 1 of Table I of Zhou et al.
+    its mesh-converged solution (three meshes down to 0.25 mm; a plateau,
+    since below a quarter grain Q falls again: validation/formulations): 0.8 makes row 1 of Table I of Zhou et al.
     (2019) (cylinder L 60, bottom disk D 10 mm, d 538 um, top open, no air)
     discharge at Eq. (1)'s Q0 (+0.1 %; b 0.7 and 0.9 give +4.0 and -2.7 %,
     the calibrated value is 0.806; SedFoam's default 0.31 gives about +17 %).
