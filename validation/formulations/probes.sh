@@ -41,6 +41,10 @@ rate-12-r0.0625-long|$Q12 -refine 0.0625 -endTime 0.3 -steadyStop enabled=no|ref
 nl1d-rate-12-r0.25|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4|default with I filtered over d
 nl1d-rate-12-r0.125|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4 -refine 0.125|default with I filtered over d
 nl1d-rate-12-r0.0625|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4 -refine 0.0625|default with I filtered over d
+tanPsi02-rate-12-r0.125|$Q12 -dilatancyCoeffs tanPsiMax=0.2 -refine 0.125|default with the dilatancy clip halved
+tanPsi02-rate-12-r0.0625|$Q12 -dilatancyCoeffs tanPsiMax=0.2 -refine 0.0625|default with the dilatancy clip halved
+phiMin04-rate-12-r0.125|$Q12 -dilatancyCoeffs phiMin=0.4 -refine 0.125|default with phiMin 0.4
+phiMin04-rate-12-r0.0625|$Q12 -dilatancyCoeffs phiMin=0.4 -refine 0.0625|default with phiMin 0.4
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
