@@ -45,6 +45,8 @@ tanPsi02-rate-12-r0.125|$Q12 -dilatancyCoeffs tanPsiMax=0.2 -refine 0.125|defaul
 tanPsi02-rate-12-r0.0625|$Q12 -dilatancyCoeffs tanPsiMax=0.2 -refine 0.0625|default with the dilatancy clip halved
 phiMin04-rate-12-r0.125|$Q12 -dilatancyCoeffs phiMin=0.4 -refine 0.125|default with phiMin 0.4
 phiMin04-rate-12-r0.0625|$Q12 -dilatancyCoeffs phiMin=0.4 -refine 0.0625|default with phiMin 0.4
+gasPhib-rate-12-r0.125|$Q12 -dilatancyCoeffs localPermeability=no -refine 0.125|default, the gas seeing phib
+gasPhib-rate-12-r0.0625|$Q12 -dilatancyCoeffs localPermeability=no -refine 0.0625|default, the gas seeing phib
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
