@@ -36,6 +36,7 @@ rate-12-r0.125-co0.4|$Q12 -refine 0.125 -maxCo 0.4|refine 0.125, twice the time 
 rate-12-r0.125-co0.1|$Q12 -refine 0.125 -maxCo 0.1|refine 0.125, half the time step
 rate-12-r0.0625-co0.4|$Q12 -refine 0.0625 -maxCo 0.4|refine 0.0625, twice the time step
 rate-12-r0.25-long|$Q12 -endTime 0.3 -steadyStop enabled=no|default mesh run to 0.3 s
+rate-12-r0.0625-co0.1|$Q12 -refine 0.0625 -maxCo 0.1|refine 0.0625, half the time step
 rate-12-r0.125-long|$Q12 -refine 0.125 -endTime 0.3 -steadyStop enabled=no|refine 0.125 run to 0.3 s
 rate-12-r0.0625-long|$Q12 -refine 0.0625 -endTime 0.3 -steadyStop enabled=no|refine 0.0625 run to 0.3 s
 nl1d-rate-12-r0.25|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4|default with I filtered over d
@@ -47,6 +48,11 @@ phiMin04-rate-12-r0.125|$Q12 -dilatancyCoeffs phiMin=0.4 -refine 0.125|default w
 phiMin04-rate-12-r0.0625|$Q12 -dilatancyCoeffs phiMin=0.4 -refine 0.0625|default with phiMin 0.4
 gasPhib-rate-12-r0.125|$Q12 -dilatancyCoeffs localPermeability=no -refine 0.125|default, the gas seeing phib
 gasPhib-rate-12-r0.0625|$Q12 -dilatancyCoeffs localPermeability=no -refine 0.0625|default, the gas seeing phib
+explicit-rate-12-r0.25|$Q12 -dilatancyCoeffs implicitRate=no|default, the rate explicit in the packing
+explicit-rate-12-r0.25-co0.1|$Q12 -dilatancyCoeffs implicitRate=no -maxCo 0.1|the same, half the time step
+explicit-rate-12-r0.125|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.125|the same, refine 0.125
+explicit-rate-12-r0.125-co0.1|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.125 -maxCo 0.1|the same, refine 0.125, half the time step
+explicit-rate-12-r0.0625|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.0625|the same, refine 0.0625
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh

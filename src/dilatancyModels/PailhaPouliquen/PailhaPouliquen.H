@@ -74,6 +74,7 @@ Usage
         dilatationRelaxationTime | lag of the imposed dilation [s] (numerical: 1 ms leaves Q_i oscillating step to step in most silos, 3 ms does not; validation/dilatancy) | no | 3e-3
         nonlocalLength | length l [m] of the Helmholtz filter I_l - l^2 lap(I_l) = min(I, I_sat) whose I_l the rate law uses (0: the local I); needs the solver Inonlocal in system/fvSolution | no | 0
         poreGasSource | the dilation is the source of the pore-pressure equation (no: only to study its effect) | no | yes
+        implicitRate | the dilation rate is linearly implicit in the packing, divided by 1 + deltaT abs(gammaDot) phi dtan(psi)/dphi (no: explicit, only to study the time step's part in Q; validation/formulations/probes.sh) | no | yes
         localPermeability | the Ergun permeability is that of the local packing (no: of phib; only to study its effect) | no | yes
         permeabilityDilation | share w of the dilation the gas sees: permeability of phib - w (phib - phi), in [0, 1] (a diagnosis, not a literature value) | no | 1
         tensionViscosity | zeta [Pa s]: where the granular pressure is negative the grains separate at the rate alpha (-p)/zeta, imposed implicitly with the pressure (0: off, the continuum carries tension; a probe, validation/dilatancy) | no | 0

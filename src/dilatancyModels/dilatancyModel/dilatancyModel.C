@@ -45,6 +45,7 @@ Foam::dilatancyModel::dilatancyModel
     phib_(phib),
     relaxationTime_(0),
     poreGasSource_(true),
+    implicitRate_(true),
     permeabilityDilation_(1),
     nonlocalLength_(0),
     tensionViscosity_(0)
@@ -60,6 +61,7 @@ Foam::dilatancyModel::dilatancyModel
         "dilatationRelaxationTime", dimTime, 3e-3,
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
+    implicitRate_ = coeffs_.getOrDefault<bool>("implicitRate", true);
     permeabilityDilation_ = checkedEntries::getOrDefault(coeffs_,
         "permeabilityDilation", dimless, 1,
         checkedEntries::range{0, 1, false, false}).value();
@@ -204,8 +206,9 @@ Foam::scalar Foam::dilatancyModel::dilatationRate
 ) const
 {
     const scalar g = mag(gammaDot);
+    const scalar dt = implicitRate_ ? deltaT : 0;
     return g*tanPsi(phi, I)
-       /(1 + deltaT*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
+       /(1 + dt*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
 }
 
 
@@ -223,8 +226,9 @@ Foam::scalar Foam::dilatancyModel::dDilatationRatedp
         return 0;
     }
     const scalar g = mag(gammaDot);
+    const scalar dt = implicitRate_ ? deltaT : 0;
     return g*dTanPsidI(phi, I)*(-I/(2*p))
-       /(1 + deltaT*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
+       /(1 + dt*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
 }
 
 

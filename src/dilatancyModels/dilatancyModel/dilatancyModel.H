@@ -109,6 +109,11 @@ protected:
         //- Is the dilation the source of the pore-pressure equation?
         bool poreGasSource_;
 
+        //- Is the dilation rate linearly implicit in the packing (divided
+        //  by 1 + deltaT |gammaDot| phi dtan(psi)/dphi)? (implicitRate,
+        //  default yes; no only to study the time step's part in it)
+        bool implicitRate_;
+
         //- Share of the dilation the gas sees (permeabilityDilation; 0
         //  with localPermeability no)
         scalar permeabilityDilation_;
@@ -320,6 +325,7 @@ public:
             (
                 {
                     "dilatationRelaxationTime", "poreGasSource",
+                    "implicitRate",
                     "localPermeability", "permeabilityDilation",
                     "nonlocalLength", "tensionViscosity"
                 }

@@ -107,6 +107,23 @@ int main()
         }
     }
 
+    // --- implicitRate no: the rate explicit in the packing (a probe) -----
+    {
+        autoPtr<dilatancyModel> m
+        (
+            dilatancyModel::New
+            (
+                granularDict("dilatancyModel PailhaPouliquen;"
+                    " PailhaPouliquenCoeffs { K 4; b 0.31; phiMin 0.3;"
+                    " implicitRate no; }"),
+                phib
+            )
+        );
+        close("implicitRate no: the rate is |gammaDot| tan(psi) whatever"
+            " deltaT", m->dilatationRate(10, 0.5, 1, 0.01),
+            10*4*(0.5 - 0.6/1.31), 1e-14);
+    }
+
     // --- none: the paper's incompressible continuum ------------------------
     {
         autoPtr<dilatancyModel> m
