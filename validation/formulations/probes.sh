@@ -32,6 +32,7 @@ rate-open-r0.125|$OPEN -refine 0.125|default open top, finer mesh
 rate-open-r0.0625|$OPEN -refine 0.0625|default open top, finer mesh
 rate-12-r0.25-co0.1|$Q12 -maxCo 0.1|default mesh, half the time step
 rate-12-r0.25-co0.05|$Q12 -maxCo 0.05|default mesh, a quarter of it
+rate-12-r0.25-co0.025|$Q12 -maxCo 0.025|default mesh, an eighth of the time step
 rate-12-r0.125-co0.4|$Q12 -refine 0.125 -maxCo 0.4|refine 0.125, twice the time step
 rate-12-r0.125-co0.1|$Q12 -refine 0.125 -maxCo 0.1|refine 0.125, half the time step
 rate-12-r0.0625-co0.4|$Q12 -refine 0.0625 -maxCo 0.4|refine 0.0625, twice the time step
@@ -50,6 +51,8 @@ gasPhib-rate-12-r0.125|$Q12 -dilatancyCoeffs localPermeability=no -refine 0.125|
 gasPhib-rate-12-r0.0625|$Q12 -dilatancyCoeffs localPermeability=no -refine 0.0625|default, the gas seeing phib
 explicit-rate-12-r0.25|$Q12 -dilatancyCoeffs implicitRate=no|default, the rate explicit in the packing
 explicit-rate-12-r0.25-co0.1|$Q12 -dilatancyCoeffs implicitRate=no -maxCo 0.1|the same, half the time step
+explicit-rate-12-r0.25-co0.05|$Q12 -dilatancyCoeffs implicitRate=no -maxCo 0.05|the same, a quarter of the time step
+explicit-rate-12-r0.25-co0.025|$Q12 -dilatancyCoeffs implicitRate=no -maxCo 0.025|the same, an eighth of the time step
 explicit-rate-12-r0.125|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.125|the same, refine 0.125
 explicit-rate-12-r0.125-co0.1|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.125 -maxCo 0.1|the same, refine 0.125, half the time step
 explicit-rate-12-r0.0625|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.0625|the same, refine 0.0625
@@ -57,6 +60,7 @@ paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
 paper-12-r0.125-co0.1|$Q12 -model paper -refine 0.125 -maxCo 0.1|the paper's continuum, half the time step
+paper-12-r0.125-co0.05|$Q12 -model paper -refine 0.125 -maxCo 0.05|the paper's continuum, a quarter of the time step
 annulus-12-r0.05045|$Q12 $AN -refine 0.05045|annulus, the rim in 8 cells
 annulus-12-noslip-r0.2018|$Q12 $AN -refine 0.2018 -rimU noSlip|annulus, rim noSlip
 annulus-12-noslip-r0.1009|$Q12 $AN -refine 0.1009 -rimU noSlip|annulus, rim noSlip
