@@ -56,6 +56,14 @@ explicit-rate-12-r0.25-co0.025|$Q12 -dilatancyCoeffs implicitRate=no -maxCo 0.02
 explicit-rate-12-r0.125|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.125|the same, refine 0.125
 explicit-rate-12-r0.125-co0.1|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.125 -maxCo 0.1|the same, refine 0.125, half the time step
 explicit-rate-12-r0.0625|$Q12 -dilatancyCoeffs implicitRate=no -refine 0.0625|the same, refine 0.0625
+dt-open-co0.2|$OPEN|time step: open top, maxCo 0.2
+dt-open-co0.05|$OPEN -maxCo 0.05|time step: open top, maxCo 0.05
+dt-nosource-co0.2|$Q12 -dilatancyCoeffs poreGasSource=no|time step: no pore-gas source of the dilation, maxCo 0.2
+dt-nosource-co0.05|$Q12 -dilatancyCoeffs poreGasSource=no -maxCo 0.05|the same, maxCo 0.05
+dt-lag30-co0.2|$Q12 -dilatancyCoeffs dilatationRelaxationTime=0.03|time step: lag 30 ms, maxCo 0.2
+dt-lag30-co0.05|$Q12 -dilatancyCoeffs dilatationRelaxationTime=0.03 -maxCo 0.05|the same, maxCo 0.05
+dt-darcy-co0.2|$Q12 -gasModel Darcy|time step: Darcy's law, maxCo 0.2
+dt-darcy-co0.05|$Q12 -gasModel Darcy -maxCo 0.05|the same, maxCo 0.05
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
