@@ -68,6 +68,9 @@ paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
 paper-12-r0.125-co0.1|$Q12 -model paper -refine 0.125 -maxCo 0.1|the paper's continuum, half the time step
+paper-12-r0.25-co0.1|$Q12 -model paper -maxCo 0.1|the paper's continuum, default mesh, half the time step
+paper-12-r0.25-co0.05|$Q12 -model paper -maxCo 0.05|the paper's continuum, default mesh, a quarter of the time step
+paper-12-r0.25-co0.025|$Q12 -model paper -maxCo 0.025|the paper's continuum, default mesh, an eighth of the time step
 paper-12-r0.125-co0.05|$Q12 -model paper -refine 0.125 -maxCo 0.05|the paper's continuum, a quarter of the time step
 annulus-12-r0.05045|$Q12 $AN -refine 0.05045|annulus, the rim in 8 cells
 annulus-12-noslip-r0.2018|$Q12 $AN -refine 0.2018 -rimU noSlip|annulus, rim noSlip
