@@ -64,6 +64,8 @@ dt-lag30-co0.2|$Q12 -dilatancyCoeffs dilatationRelaxationTime=0.03|time step: la
 dt-lag30-co0.05|$Q12 -dilatancyCoeffs dilatationRelaxationTime=0.03 -maxCo 0.05|the same, maxCo 0.05
 dt-darcy-co0.2|$Q12 -gasModel Darcy|time step: Darcy's law, maxCo 0.2
 dt-darcy-co0.05|$Q12 -gasModel Darcy -maxCo 0.05|the same, maxCo 0.05
+dt-vanLeer-co0.2|$Q12 -packingVanLeer|time step: vanLeer faces for the packing, maxCo 0.2
+dt-vanLeer-co0.05|$Q12 -packingVanLeer -maxCo 0.05|the same, maxCo 0.05
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
@@ -108,14 +110,19 @@ run_probe()
     case=$runs/probe-$1
     rm -rf "$case"; mkdir -p "$runs"
     cp -r "$top/tutorials/cylinderBottomDisk/axi" "$case"
-    # -rimU noSlip: the rim's U condition noSlip instead of slip
-    local rimU=""
+    # -rimU noSlip: the rim's U condition noSlip instead of slip;
+    # -packingVanLeer: vanLeer faces for the packing (interpolate(packing))
+    local rimU="" vanLeer=""
     case "$opts" in *"-rimU noSlip"*) rimU=noSlip; opts=${opts/-rimU noSlip/} ;; esac
+    case "$opts" in *"-packingVanLeer"*) vanLeer=yes; opts=${opts/-packingVanLeer/} ;; esac
     (
         cd "$case" || exit 1
         ./Allrun -prepare -mesher blockMesh $opts > log.Allrun 2>&1 || exit 1
         [ -n "$rimU" ] && foamDictionary -entry boundaryField/orificeRim/type \
             -set "$rimU" 0/U > /dev/null
+        [ -n "$vanLeer" ] && foamDictionary \
+            -entry "interpolationSchemes/interpolate(packing)" \
+            -add "vanLeer phi" system/fvSchemes > /dev/null
         granularDarcyFoam > log.granularDarcyFoam 2>&1
     )
     echo "$1: $(grep -h '^Q  ' "$case/postProcessing/orificeMassFlow/0/steadyFlow.dat" 2>/dev/null)"
