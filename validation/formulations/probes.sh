@@ -66,6 +66,10 @@ dt-darcy-co0.2|$Q12 -gasModel Darcy|time step: Darcy's law, maxCo 0.2
 dt-darcy-co0.05|$Q12 -gasModel Darcy -maxCo 0.05|the same, maxCo 0.05
 dt-vanLeer-co0.2|$Q12 -packingVanLeer|time step: vanLeer faces for the packing, maxCo 0.2
 dt-vanLeer-co0.05|$Q12 -packingVanLeer -maxCo 0.05|the same, maxCo 0.05
+dt-r2-co0.2|$Q12 -refine 2|time step on the uniform dx 2 mm mesh, maxCo 0.2
+dt-r2-co0.05|$Q12 -refine 2 -maxCo 0.05|the same, maxCo 0.05
+dt-r1-co0.2|$Q12 -refine 1|time step, refine 1 mm, maxCo 0.2
+dt-r1-co0.05|$Q12 -refine 1 -maxCo 0.05|the same, maxCo 0.05
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
