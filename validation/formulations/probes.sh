@@ -70,6 +70,8 @@ dt-r2-co0.2|$Q12 -refine 2|time step on the uniform dx 2 mm mesh, maxCo 0.2
 dt-r2-co0.05|$Q12 -refine 2 -maxCo 0.05|the same, maxCo 0.05
 dt-r1-co0.2|$Q12 -refine 1|time step, refine 1 mm, maxCo 0.2
 dt-r1-co0.05|$Q12 -refine 1 -maxCo 0.05|the same, maxCo 0.05
+dt-r1-outer3-co0.2|$Q12 -refine 1 -outer 3|time step, refine 1 mm, 3 outer correctors, maxCo 0.2
+dt-r1-outer3-co0.05|$Q12 -refine 1 -outer 3 -maxCo 0.05|the same, maxCo 0.05
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
@@ -116,7 +118,9 @@ run_probe()
     cp -r "$top/tutorials/cylinderBottomDisk/axi" "$case"
     # -rimU noSlip: the rim's U condition noSlip instead of slip;
     # -packingVanLeer: vanLeer faces for the packing (interpolate(packing))
-    local rimU="" vanLeer=""
+    # -outer N: PIMPLE nOuterCorrectors N (system/fvSolution)
+    local rimU="" vanLeer="" outer=""
+    case "$opts" in *"-outer "*) outer=$(echo "$opts" | sed 's/.*-outer \([0-9]*\).*/\1/'); opts=$(echo "$opts" | sed 's/-outer [0-9]*//') ;; esac
     case "$opts" in *"-rimU noSlip"*) rimU=noSlip; opts=${opts/-rimU noSlip/} ;; esac
     case "$opts" in *"-packingVanLeer"*) vanLeer=yes; opts=${opts/-packingVanLeer/} ;; esac
     (
@@ -124,6 +128,8 @@ run_probe()
         ./Allrun -prepare -mesher blockMesh $opts > log.Allrun 2>&1 || exit 1
         [ -n "$rimU" ] && foamDictionary -entry boundaryField/orificeRim/type \
             -set "$rimU" 0/U > /dev/null
+        [ -n "$outer" ] && foamDictionary -entry PIMPLE/nOuterCorrectors \
+            -set "$outer" system/fvSolution > /dev/null
         [ -n "$vanLeer" ] && foamDictionary \
             -entry "interpolationSchemes/interpolate(packing)" \
             -add "vanLeer phi" system/fvSchemes > /dev/null
