@@ -38,6 +38,7 @@ rate-12-r0.125-co0.1|$Q12 -refine 0.125 -maxCo 0.1|refine 0.125, half the time s
 rate-12-r0.0625-co0.4|$Q12 -refine 0.0625 -maxCo 0.4|refine 0.0625, twice the time step
 rate-12-r0.25-long|$Q12 -endTime 0.3 -steadyStop enabled=no|default mesh run to 0.3 s
 rate-12-r0.0625-co0.1|$Q12 -refine 0.0625 -maxCo 0.1|refine 0.0625, half the time step
+rate-12-r0.25-co0.05-long|$Q12 -maxCo 0.05 -endTime 0.3 -steadyStop enabled=no|default mesh, a quarter of the time step, run to 0.3 s
 rate-12-r0.125-long|$Q12 -refine 0.125 -endTime 0.3 -steadyStop enabled=no|refine 0.125 run to 0.3 s
 rate-12-r0.0625-long|$Q12 -refine 0.0625 -endTime 0.3 -steadyStop enabled=no|refine 0.0625 run to 0.3 s
 nl1d-rate-12-r0.25|$Q12 -dilatancyCoeffs nonlocalLength=5.38e-4|default with I filtered over d
