@@ -68,6 +68,17 @@ def run_tutorial(src, case, silo_args, allrun_args, info, edits=()):
     return res
 
 
+def tutorial_allrun_options(d):
+    """dx, refine and the siloCase options of the tutorial's Allrun in
+    folder d: ["-dx", dx, "-refine", refine, <the silo's options>]
+    (refine empty: it follows dx)."""
+    txt = open(os.path.join(d, "Allrun")).read()
+    m = re.search(r"^dx=(\S*) refine=(\S*)", txt, flags=re.M)
+    dx, refine = m.group(1), m.group(2) or m.group(1)
+    m = re.search(r'^siloTutorial "\$@" -- (.*?) \|\| exit 1', txt, flags=re.M)
+    return ["-dx", dx, "-refine", refine] + m.group(1).split()
+
+
 def merge_csv(out, results, keys):
     """Write results into the CSV out, replacing rows of the same name and
     keeping the others."""

@@ -35,7 +35,7 @@ import os, re, shutil, subprocess, sys, time
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, os.path.join(here, "..", "lib"))
-from tutorialRuns import merge_csv  # noqa: E402
+from tutorialRuns import merge_csv, tutorial_allrun_options  # noqa: E402
 RUN = os.path.join(top, "run", "speed3D")
 TUT = os.path.join(top, "tutorials", "cylinderBottomDisk", "3D")
 LEVELS = {"c14k": (3.4, 1.7), "c32k": (2.6, 1.3), "c63k": (2, 1), "c105k": (1.7, 0.85)}
@@ -46,9 +46,7 @@ MPIRUN = ["mpirun", "-np", "2", "--allow-run-as-root", "--oversubscribe",
 
 def tutorial_options():
     """The siloCase options of the tutorial's Allrun (the silo part)."""
-    txt = open(os.path.join(TUT, "Allrun")).read()
-    m = re.search(r'^siloTutorial "\$@" -- (.*?) \|\| exit 1', txt, flags=re.M)
-    return m.group(1).split()
+    return tutorial_allrun_options(TUT)[4:]
 
 
 # Settings: regex edits (file, pattern, replacement) of a case made with the
@@ -223,11 +221,19 @@ def run_steady(level, settings="template", solver="granularDarcyFoam", name=None
     case = os.path.join(RUN, name) if name else steady_dir(level)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(mesh, case)
+    return solve_from_rest(case, settings, solver, dict(
+        name=name or f"steady-{level}", kind="whole" if name else "steady",
+        level=level))
+
+
+def solve_from_rest(case, settings, solver, row):
+    """Apply the settings, run the solver from rest to its steadyStop and
+    record the row (with the cells, wall time, load, the log's figures
+    and the steady Q [g/s]) in results.csv."""
     apply_settings(case, settings)
     l0, t0 = load(), time.time()
     rc = sh(["nice", "-n", "10", solver], case, "log.granularDarcyFoam")
-    row = dict(name=name or f"steady-{level}", kind="whole" if name else "steady",
-               level=level, settings=settings, solver=solver, cells=cells(case),
+    row = dict(row, settings=settings, solver=solver, cells=cells(case),
                wall=round(time.time() - t0, 1), load=f"{l0}-{load()}", t0=0)
     if rc:
         sys.exit(f"{case}: solver exit {rc}")
@@ -407,12 +413,8 @@ def run_window(level, settings, solver, T, tag=""):
 
 def tutorial_case(tut):
     """dx, refine and the siloCase options of a tutorial's Allrun."""
-    d = os.path.join(top, "tutorials", *tut.split("/"))
-    txt = open(os.path.join(d, "Allrun")).read()
-    m = re.search(r"^dx=(\S*) refine=(\S*)", txt, flags=re.M)
-    dx, refine = m.group(1), m.group(2) or m.group(1)
-    m = re.search(r'^siloTutorial "\$@" -- (.*?) \|\| exit 1', txt, flags=re.M)
-    return ["-dx", dx, "-refine", refine] + m.group(1).split()
+    return tutorial_allrun_options(os.path.join(top, "tutorials",
+                                                *tut.split("/")))
 
 
 def run_tutorial(tut, settings, solver, tag=""):
@@ -427,19 +429,8 @@ def run_tutorial(tut, settings, solver, tag=""):
                         stdout=subprocess.DEVNULL).returncode
     if rc:
         sys.exit(f"siloCase failed for {tut}")
-    apply_settings(case, settings)
-    l0, t0 = load(), time.time()
-    rc = sh(["nice", "-n", "10", solver], case, "log.granularDarcyFoam")
-    row = dict(name=name, kind="tutorial", level=tut, settings=settings, solver=solver,
-               cells=cells(case), wall=round(time.time() - t0, 1), load=f"{l0}-{load()}", t0=0)
-    if rc:
-        sys.exit(f"{case}: solver exit {rc}")
-    row.update(log_stats(case))
-    kv = steady_flow(case)
-    row["Q"] = round(1e3*float(kv["Q"]), 5) if "Q" in kv else ""
-    row["t1"] = times(case)[-1][1]
-    print(row, flush=True)
-    merge([row])
+    solve_from_rest(case, settings, solver,
+                    dict(name=name, kind="tutorial", level=tut))
 
 
 def pair_cases(level, settings):

@@ -24,7 +24,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, os.path.join(top, "validation", "lib"))
 sys.path.insert(0, os.path.join(top, "python"))
-from tutorialRuns import run_tutorial, merge_csv  # noqa: E402
+from tutorialRuns import run_tutorial, merge_csv, tutorial_allrun_options  # noqa: E402
 from gdf import records  # noqa: E402
 
 RUN = os.path.join(top, "run", "timeToAnswer")
@@ -194,13 +194,10 @@ OLD_EDITS = [
 
 
 def tutorial_options(tut):
-    """dx, refine and the siloCase options of a tutorial's Allrun."""
+    """The tutorial's folder, and dx, refine and the siloCase options of
+    its Allrun."""
     d = os.path.join(top, "tutorials", *tut.split("/"))
-    txt = open(os.path.join(d, "Allrun")).read()
-    m = re.search(r"^dx=(\S*) refine=(\S*)", txt, flags=re.M)
-    dx, refine = m.group(1), m.group(2) or m.group(1)
-    m = re.search(r'^siloTutorial "\$@" -- (.*?) \|\| exit 1', txt, flags=re.M)
-    return d, ["-dx", dx, "-refine", refine] + m.group(1).split()
+    return d, tutorial_allrun_options(d)
 
 
 def run_tut(name, tut, extra, ed, what):
