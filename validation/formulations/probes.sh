@@ -23,6 +23,8 @@ OPEN="-top open -Qair 0"
 B="-dilatancyCoeffs b=0.29"
 EA="-emptyAnnulus 1.5"
 AN="$B $EA"
+TIGHT="-fvSolution solvers/pfFinal/tolerance=1e-12 -fvSolution solvers/pfFinal/relTol=0 -fvSolution solvers/\"U.*\"/tolerance=1e-12 -fvSolution solvers/\"U.*\"/relTol=1e-8"
+OLDPF="-fvSolution solvers/pfFinal/tolerance=1e-3 -fvSolution solvers/pfFinal/relTol=1e-3"
 # name | options of the tutorial's Allrun | what it probes
 PROBES="
 rate-12-r0.125|$Q12 -refine 0.125|default, finer mesh
@@ -73,6 +75,16 @@ dt-r1-co0.2|$Q12 -refine 1|time step, refine 1 mm, maxCo 0.2
 dt-r1-co0.05|$Q12 -refine 1 -maxCo 0.05|the same, maxCo 0.05
 dt-r1-outer3-co0.2|$Q12 -refine 1 -outer 3|time step, refine 1 mm, 3 outer correctors, maxCo 0.2
 dt-r1-outer3-co0.05|$Q12 -refine 1 -outer 3 -maxCo 0.05|the same, maxCo 0.05
+tight-co0.4|$Q12 -maxCo 0.4 $TIGHT|time step, pf and U solved to 1e-12, maxCo 0.4
+tight-co0.2|$Q12 $TIGHT|the same, maxCo 0.2
+tight-co0.1|$Q12 -maxCo 0.1 $TIGHT|the same, maxCo 0.1
+tight-co0.05|$Q12 -maxCo 0.05 $TIGHT|the same, maxCo 0.05
+tight-co0.025|$Q12 -maxCo 0.025 $TIGHT|the same, maxCo 0.025
+oldpf-co0.2|$Q12 $OLDPF|the pfFinal of before (tolerance 1e-3, relTol 1e-3), maxCo 0.2
+oldpf-co0.05|$Q12 -maxCo 0.05 $OLDPF|the same, maxCo 0.05
+rc-co0.05|$Q12 -maxCo 0.05 -fvSolution PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.05
+rc-co0.025|$Q12 -maxCo 0.025 -fvSolution PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.025
+paper-rc-co0.025|$Q12 -model paper -maxCo 0.025 -fvSolution PIMPLE/rhieChowCourant=0.2|the paper's continuum, rhieChowCourant 0.2, maxCo 0.025
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
@@ -112,6 +124,7 @@ probe_line() { echo "$PROBES" | grep "^$1|"; }
 run_probe()
 {
     local line opts case
+    local name=$1
     line=$(probe_line "$1") || { echo "probes.sh: unknown probe '$1' (try list)" 1>&2; return 2; }
     opts=$(echo "$line" | cut -d'|' -f2)
     case=$runs/probe-$1
@@ -119,8 +132,17 @@ run_probe()
     cp -r "$top/tutorials/cylinderBottomDisk/axi" "$case"
     # -rimU noSlip: the rim's U condition noSlip instead of slip;
     # -packingVanLeer: vanLeer faces for the packing (interpolate(packing))
-    # -outer N: PIMPLE nOuterCorrectors N (system/fvSolution)
-    local rimU="" vanLeer="" outer=""
+    # -outer N: PIMPLE nOuterCorrectors N (system/fvSolution);
+    local rimU="" vanLeer="" outer="" fvs="" w rest=""
+    # -fvSolution ENTRY=VALUE (repeatable): foamDictionary -set on
+    # system/fvSolution, e.g. -fvSolution solvers/pfFinal/tolerance=1e-12
+    set -- $opts
+    while [ $# -gt 0 ]
+    do
+        if [ "$1" = -fvSolution ]; then fvs="$fvs $2"; shift 2
+        else rest="$rest $1"; shift; fi
+    done
+    opts=$rest
     case "$opts" in *"-outer "*) outer=$(echo "$opts" | sed 's/.*-outer \([0-9]*\).*/\1/'); opts=$(echo "$opts" | sed 's/-outer [0-9]*//') ;; esac
     case "$opts" in *"-rimU noSlip"*) rimU=noSlip; opts=${opts/-rimU noSlip/} ;; esac
     case "$opts" in *"-packingVanLeer"*) vanLeer=yes; opts=${opts/-packingVanLeer/} ;; esac
@@ -131,12 +153,18 @@ run_probe()
             -set "$rimU" 0/U > /dev/null
         [ -n "$outer" ] && foamDictionary -entry PIMPLE/nOuterCorrectors \
             -set "$outer" system/fvSolution > /dev/null
+        for w in $fvs
+        do
+            foamDictionary -entry "${w%%=*}" -set "${w#*=}" system/fvSolution \
+                > /dev/null 2>&1 || foamDictionary -entry "${w%%=*}" \
+                -add "${w#*=}" system/fvSolution > /dev/null
+        done
         [ -n "$vanLeer" ] && foamDictionary \
             -entry "interpolationSchemes/interpolate(packing)" \
             -add "vanLeer phi" system/fvSchemes > /dev/null
         granularDarcyFoam > log.granularDarcyFoam 2>&1
     )
-    echo "$1: $(grep -h '^Q  ' "$case/postProcessing/orificeMassFlow/0/steadyFlow.dat" 2>/dev/null)"
+    echo "$name: $(grep -h '^Q  ' "$case/postProcessing/orificeMassFlow/0/steadyFlow.dat" 2>/dev/null)"
 }
 
 report()

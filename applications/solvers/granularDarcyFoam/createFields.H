@@ -203,6 +203,35 @@ const scalar transposeStabilisation
     pimple.dict().getOrDefault<scalar>("transposeStabilisation", 1)
 );
 
+// The Rhie-Chow weight of the projection's face flux, deltaT/rho, vanishes
+// with the time step, and with it what keeps the collocated pressure from
+// an odd-even mode.  rhieChowCourant Co_RC > 0 keeps the steady weight at
+// that of the step of Courant number Co_RC (pEqn.H); 0, the default: the
+// projection as before
+const scalar rhieChowCourant
+(
+    checkedEntries::getOrDefault
+    (
+        pimple.dict(), "rhieChowCourant", dimless, 0,
+        checkedEntries::nonNegative()
+    ).value()
+);
+if (rhieChowCourant > 0 && !projection)
+{
+    FatalIOErrorInFunction(pimple.dict())
+        << "Entry 'rhieChowCourant' = " << rhieChowCourant
+        << " in dictionary " << pimple.dict().name() << " is for"
+        << " pressureCoupling projection, not " << pressureCoupling
+        << ": valid value with " << pressureCoupling << " is 0"
+        << exit(FatalIOError);
+}
+if (rhieChowCourant > 0)
+{
+    Info<< "Rhie-Chow weight of the projection: at least the time step of"
+        << " Courant number " << rhieChowCourant << " (rhieChowCourant)"
+        << nl;
+}
+
 
 // Alpha controls
 const dictionary& alphaControls = mesh.solverDict(alpha1.name());

@@ -80,7 +80,14 @@ Description
                                       default projection),
                                       hydrostaticInitialisation (default
                                       true: granularHydrostatics),
-                                      transposeStabilisation (default 1)
+                                      transposeStabilisation (default 1),
+                                      rhieChowCourant (default 0; > 0, with
+                                      projection only: the Rhie-Chow weight
+                                      of the face flux no less than the
+                                      time step of that Courant number (a
+                                      ddtCorr of the projection), so
+                                      that a steady state does not depend
+                                      on deltaT below it, pEqn.H)
     \endplaintable
 
     Word options are Enums (solverOptions.H): a bad value stops with the

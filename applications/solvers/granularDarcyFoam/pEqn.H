@@ -46,6 +46,44 @@
     {
         phiHbyA += fvc::interpolate(rho*rAU)*fvc::ddtCorr(U, phi);
     }
+    else if (rhieChowCourant > 0)
+    {
+        // The face flux's Rhie-Chow term, rAUf (F - grad p)_f less the
+        // interpolated cell force, keeps the collocated pressure from an
+        // odd-even mode; its weight deltaT/rho vanishes with the step.
+        // With rhieChowCourant the old mismatch of the face flux and the
+        // cell velocity, e = phi - flux(U) at the last step, is carried
+        // with the weight c = 1 - deltaT/tau_RC (a ddtCorr): at a steady
+        // state e = RC/(1 - c), the Rhie-Chow term of weight tau_RC/rho,
+        // whatever deltaT < tau_RC.  tau_RC = Co_RC/max(0.5 sum|phi|/V),
+        // the step of Courant number Co_RC, within maxDeltaT.  The smooth
+        // part of the pressure is projected with deltaT/rho as before.
+        // Not on the non-coupled boundary faces (the orifice's velocity
+        // is zeroGradient there, the walls' flux zero)
+        const scalar maxRate = gMax
+        (
+            0.5*fvc::surfaceSum(mag(phi.oldTime()))().primitiveField()
+           /mesh.V().field()
+        );
+        const scalar tauRC =
+            min(rhieChowCourant/max(maxRate, VSMALL), maxDeltaT);
+        const scalar cRC = 1 - runTime.deltaTValue()/tauRC;
+        if (cRC > 0)
+        {
+            surfaceScalarField phiMismatch
+            (
+                "phiMismatch", phi.oldTime() - fvc::flux(U.oldTime())
+            );
+            for (auto& pf : phiMismatch.boundaryFieldRef())
+            {
+                if (!pf.coupled())
+                {
+                    pf = 0;
+                }
+            }
+            phiHbyA += cRC*phiMismatch;
+        }
+    }
     adjustPhi(phiHbyA, U, p_rgh);
 
     // Body forces on faces: buoyancy and the pore-pressure gradient
