@@ -81,13 +81,21 @@ def tutorial_allrun_options(d):
 
 def merge_csv(out, results, keys):
     """Write results into the CSV out, replacing rows of the same name and
-    keeping the others."""
-    old = [r for r in csv.DictReader(open(out))] if os.path.exists(out) else []
-    names = {r["name"] for r in results}
-    rows = [r for r in old if r["name"] not in names] + results
-    with open(out, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-        w.writeheader()
-        for r in rows:
-            w.writerow(r)
+    keeping the others.  Under a lock on out.lock and through a renamed
+    temporary file, so that two studies writing the same CSV at once (two
+    processes) neither lose each other's rows nor read a half-written file."""
+    import fcntl
+    with open(out + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        old = [r for r in csv.DictReader(open(out))] \
+            if os.path.exists(out) else []
+        names = {r["name"] for r in results}
+        rows = [r for r in old if r["name"] not in names] + results
+        tmp = out + ".tmp"
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+            w.writeheader()
+            for r in rows:
+                w.writerow(r)
+        os.replace(tmp, out)
     print("wrote", out)
