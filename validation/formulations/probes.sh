@@ -84,6 +84,9 @@ oldpf-co0.2|$Q12 $OLDPF|the pfFinal of before (tolerance 1e-3, relTol 1e-3), max
 oldpf-co0.05|$Q12 -maxCo 0.05 $OLDPF|the same, maxCo 0.05
 rc-co0.05|$Q12 -maxCo 0.05 -fvSolution PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.05
 rc-co0.025|$Q12 -maxCo 0.025 -fvSolution PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.025
+rc08-r0.25|$Q12 -fvSolution PIMPLE/rhieChowCourant=0.8|rhieChowCourant 0.8 (four times the step's Rhie-Chow weight), maxCo 0.2
+rc08-r0.125|$Q12 -refine 0.125 -fvSolution PIMPLE/rhieChowCourant=0.8|the same, refine 0.125
+rc08-r0.0625|$Q12 -refine 0.0625 -fvSolution PIMPLE/rhieChowCourant=0.8|the same, refine 0.0625
 paper-rc-co0.025|$Q12 -model paper -maxCo 0.025 -fvSolution PIMPLE/rhieChowCourant=0.2|the paper's continuum, rhieChowCourant 0.2, maxCo 0.025
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
@@ -174,8 +177,10 @@ report()
         echo
         echo "Single runs of row 1 (axi wedge, dx 2 mm), each the main tutorial's Allrun with the options shown (\`probes.sh list\`); Q is orificeMassFlow's steady Q at its steady stop, or, for a run with the stop off, the mean Q_i of its last 0.05 s, against Eq. (23) at 12 L/min and Eq. (1) with the top open."
         echo
-        echo "| probe | options | what it probes | Q [g/s] | against the model | steady stop |"
-        echo "| --- | --- | --- | --- | --- | --- |"
+        echo "The column pf says how the case solved the pore pressure: \`every step\` with the template's pfFinal of today (tolerance 1e-9), \`frozen\` with the tolerance 1e-3 of before, under which most steps solved nothing (README, \"The pore pressure that was not solved\"); a probe's own -fvSolution entries are in its options."
+        echo
+        echo "| probe | options | what it probes | Q [g/s] | against the model | steady stop | pf |"
+        echo "| --- | --- | --- | --- | --- | --- | --- |"
         echo "$PROBES" | while IFS='|' read -r name opts what
         do
             [ -n "$name" ] || continue
@@ -202,11 +207,15 @@ if "enabled=no" in opts:
     q = qi[t > t.max() - 0.05].mean()
     stop = "off: mean Q_i of %.2f-%.2f s" % (t.max() - 0.05, t.max())
 ref = float(d["Q0Model"] if "-top open" in opts else d["QModel"])
-print("| %s | `%s` | %s | %.2f | %+.1f %% | %s |"
-      % (name, opts.strip(), what, 1e3*q, 100*(q/ref - 1), stop))
+import re
+fvs = open(f.split("/postProcessing/")[0] + "/system/fvSolution").read()
+m = re.search(r"pfFinal\s*\{[^}]*?tolerance\s+([0-9.e+-]+)", fvs)
+pf = "frozen" if m and float(m.group(1)) >= 1e-4 else "every step"
+print("| %s | `%s` | %s | %.2f | %+.1f %% | %s | %s |"
+      % (name, opts.strip(), what, 1e3*q, 100*(q/ref - 1), stop, pf))
 EOF
             else
-                echo "| $name | \`$opts\` | $what | not run | | |"
+                echo "| $name | \`$opts\` | $what | not run | | | |"
             fi
         done
     } > "$here/probes.md"
