@@ -23,8 +23,9 @@ OPEN="-top open -Qair 0"
 B="-dilatancyCoeffs b=0.29"
 EA="-emptyAnnulus 1.5"
 AN="$B $EA"
-TIGHT="-fvSolution solvers/pfFinal/tolerance=1e-12 -fvSolution solvers/pfFinal/relTol=0 -fvSolution solvers/\"U.*\"/tolerance=1e-12 -fvSolution solvers/\"U.*\"/relTol=1e-8"
-OLDPF="-fvSolution solvers/pfFinal/tolerance=1e-3 -fvSolution solvers/pfFinal/relTol=1e-3"
+FVS="-set system/fvSolution"
+TIGHT="$FVS solvers/pfFinal/tolerance=1e-12 $FVS solvers/pfFinal/relTol=0 $FVS 'solvers/\"U.*\"/tolerance=1e-12' $FVS 'solvers/\"U.*\"/relTol=1e-8'"
+OLDPF="$FVS solvers/pfFinal/tolerance=1e-3 $FVS solvers/pfFinal/relTol=1e-3"
 # name | options of the tutorial's Allrun | what it probes
 PROBES="
 rate-12-r0.125|$Q12 -refine 0.125|default, finer mesh
@@ -67,14 +68,14 @@ dt-lag30-co0.2|$Q12 -dilatancyCoeffs dilatationRelaxationTime=0.03|time step: la
 dt-lag30-co0.05|$Q12 -dilatancyCoeffs dilatationRelaxationTime=0.03 -maxCo 0.05|the same, maxCo 0.05
 dt-darcy-co0.2|$Q12 -gasModel Darcy|time step: Darcy's law, maxCo 0.2
 dt-darcy-co0.05|$Q12 -gasModel Darcy -maxCo 0.05|the same, maxCo 0.05
-dt-vanLeer-co0.2|$Q12 -packingVanLeer|time step: vanLeer faces for the packing, maxCo 0.2
-dt-vanLeer-co0.05|$Q12 -packingVanLeer -maxCo 0.05|the same, maxCo 0.05
+dt-vanLeer-co0.2|$Q12 -set system/fvSchemes 'interpolationSchemes/interpolate(packing)=vanLeer phi'|time step: vanLeer faces for the packing, maxCo 0.2
+dt-vanLeer-co0.05|$Q12 -set system/fvSchemes 'interpolationSchemes/interpolate(packing)=vanLeer phi' -maxCo 0.05|the same, maxCo 0.05
 dt-r2-co0.2|$Q12 -refine 2|time step on the uniform dx 2 mm mesh, maxCo 0.2
 dt-r2-co0.05|$Q12 -refine 2 -maxCo 0.05|the same, maxCo 0.05
 dt-r1-co0.2|$Q12 -refine 1|time step, refine 1 mm, maxCo 0.2
 dt-r1-co0.05|$Q12 -refine 1 -maxCo 0.05|the same, maxCo 0.05
-dt-r1-outer3-co0.2|$Q12 -refine 1 -outer 3|time step, refine 1 mm, 3 outer correctors, maxCo 0.2
-dt-r1-outer3-co0.05|$Q12 -refine 1 -outer 3 -maxCo 0.05|the same, maxCo 0.05
+dt-r1-outer3-co0.2|$Q12 -refine 1 $FVS PIMPLE/nOuterCorrectors=3|time step, refine 1 mm, 3 outer correctors, maxCo 0.2
+dt-r1-outer3-co0.05|$Q12 -refine 1 $FVS PIMPLE/nOuterCorrectors=3 -maxCo 0.05|the same, maxCo 0.05
 tight-co0.4|$Q12 -maxCo 0.4 $TIGHT|time step, pf and U solved to 1e-12, maxCo 0.4
 tight-co0.2|$Q12 $TIGHT|the same, maxCo 0.2
 tight-co0.1|$Q12 -maxCo 0.1 $TIGHT|the same, maxCo 0.1
@@ -82,12 +83,12 @@ tight-co0.05|$Q12 -maxCo 0.05 $TIGHT|the same, maxCo 0.05
 tight-co0.025|$Q12 -maxCo 0.025 $TIGHT|the same, maxCo 0.025
 oldpf-co0.2|$Q12 $OLDPF|the pfFinal of before (tolerance 1e-3, relTol 1e-3), maxCo 0.2
 oldpf-co0.05|$Q12 -maxCo 0.05 $OLDPF|the same, maxCo 0.05
-rc-co0.05|$Q12 -maxCo 0.05 -fvSolution PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.05
-rc-co0.025|$Q12 -maxCo 0.025 -fvSolution PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.025
-rc08-r0.25|$Q12 -fvSolution PIMPLE/rhieChowCourant=0.8|rhieChowCourant 0.8 (four times the step's Rhie-Chow weight), maxCo 0.2
-rc08-r0.125|$Q12 -refine 0.125 -fvSolution PIMPLE/rhieChowCourant=0.8|the same, refine 0.125
-rc08-r0.0625|$Q12 -refine 0.0625 -fvSolution PIMPLE/rhieChowCourant=0.8|the same, refine 0.0625
-paper-rc-co0.025|$Q12 -model paper -maxCo 0.025 -fvSolution PIMPLE/rhieChowCourant=0.2|the paper's continuum, rhieChowCourant 0.2, maxCo 0.025
+rc-co0.05|$Q12 -maxCo 0.05 $FVS PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.05
+rc-co0.025|$Q12 -maxCo 0.025 $FVS PIMPLE/rhieChowCourant=0.2|rhieChowCourant 0.2, maxCo 0.025
+rc08-r0.25|$Q12 $FVS PIMPLE/rhieChowCourant=0.8|rhieChowCourant 0.8 (four times the step's Rhie-Chow weight), maxCo 0.2
+rc08-r0.125|$Q12 -refine 0.125 $FVS PIMPLE/rhieChowCourant=0.8|the same, refine 0.125
+rc08-r0.0625|$Q12 -refine 0.0625 $FVS PIMPLE/rhieChowCourant=0.8|the same, refine 0.0625
+paper-rc-co0.025|$Q12 -model paper -maxCo 0.025 $FVS PIMPLE/rhieChowCourant=0.2|the paper's continuum, rhieChowCourant 0.2, maxCo 0.025
 paper-12-r0.25|$Q12 -model paper|the paper's incompressible continuum
 paper-12-r0.125|$Q12 -model paper -refine 0.125|the paper's continuum, finer mesh
 paper-12-r0.0625|$Q12 -model paper -refine 0.0625|the paper's continuum, finer mesh
@@ -97,8 +98,8 @@ paper-12-r0.25-co0.05|$Q12 -model paper -maxCo 0.05|the paper's continuum, defau
 paper-12-r0.25-co0.025|$Q12 -model paper -maxCo 0.025|the paper's continuum, default mesh, an eighth of the time step
 paper-12-r0.125-co0.05|$Q12 -model paper -refine 0.125 -maxCo 0.05|the paper's continuum, a quarter of the time step
 annulus-12-r0.05045|$Q12 $AN -refine 0.05045|annulus, the rim in 8 cells
-annulus-12-noslip-r0.2018|$Q12 $AN -refine 0.2018 -rimU noSlip|annulus, rim noSlip
-annulus-12-noslip-r0.1009|$Q12 $AN -refine 0.1009 -rimU noSlip|annulus, rim noSlip
+annulus-12-noslip-r0.2018|$Q12 $AN -refine 0.2018 -set 0/U boundaryField/orificeRim/type=noSlip|annulus, rim noSlip
+annulus-12-noslip-r0.1009|$Q12 $AN -refine 0.1009 -set 0/U boundaryField/orificeRim/type=noSlip|annulus, rim noSlip
 norim-12-r0.4035|$Q12 -dilatancyCoeffs b=0.29 -refine 0.4035|b 0.29 without the annulus
 norim-12-r0.2018|$Q12 -dilatancyCoeffs b=0.29 -refine 0.2018|b 0.29 without the annulus
 norim-12-r0.1009|$Q12 -dilatancyCoeffs b=0.29 -refine 0.1009|b 0.29 without the annulus
@@ -133,38 +134,29 @@ run_probe()
     case=$runs/probe-$1
     rm -rf "$case"; mkdir -p "$runs"
     cp -r "$top/tutorials/cylinderBottomDisk/axi" "$case"
-    # -rimU noSlip: the rim's U condition noSlip instead of slip;
-    # -packingVanLeer: vanLeer faces for the packing (interpolate(packing))
-    # -outer N: PIMPLE nOuterCorrectors N (system/fvSolution);
-    local rimU="" vanLeer="" outer="" fvs="" w rest=""
-    # -fvSolution ENTRY=VALUE (repeatable): foamDictionary -set on
-    # system/fvSolution, e.g. -fvSolution solvers/pfFinal/tolerance=1e-12
-    set -- $opts
+    # -set FILE ENTRY=VALUE (repeatable): foamDictionary -set (or -add, for
+    # a new entry) in the prepared case's FILE, e.g. -set system/fvSolution
+    # PIMPLE/nOuterCorrectors=3; options are split as the shell splits
+    # words, so a VALUE with a space is quoted
+    local sets=() rest=() w
+    eval "set -- $opts"
     while [ $# -gt 0 ]
     do
-        if [ "$1" = -fvSolution ]; then fvs="$fvs $2"; shift 2
-        else rest="$rest $1"; shift; fi
+        if [ "$1" = -set ]; then sets+=("$2" "$3"); shift 3
+        else rest+=("$1"); shift; fi
     done
-    opts=$rest
-    case "$opts" in *"-outer "*) outer=$(echo "$opts" | sed 's/.*-outer \([0-9]*\).*/\1/'); opts=$(echo "$opts" | sed 's/-outer [0-9]*//') ;; esac
-    case "$opts" in *"-rimU noSlip"*) rimU=noSlip; opts=${opts/-rimU noSlip/} ;; esac
-    case "$opts" in *"-packingVanLeer"*) vanLeer=yes; opts=${opts/-packingVanLeer/} ;; esac
     (
         cd "$case" || exit 1
-        ./Allrun -prepare -mesher blockMesh $opts > log.Allrun 2>&1 || exit 1
-        [ -n "$rimU" ] && foamDictionary -entry boundaryField/orificeRim/type \
-            -set "$rimU" 0/U > /dev/null
-        [ -n "$outer" ] && foamDictionary -entry PIMPLE/nOuterCorrectors \
-            -set "$outer" system/fvSolution > /dev/null
-        for w in $fvs
+        ./Allrun -prepare -mesher blockMesh "${rest[@]}" > log.Allrun 2>&1 || exit 1
+        set -- "${sets[@]}"
+        while [ $# -gt 0 ]
         do
-            foamDictionary -entry "${w%%=*}" -set "${w#*=}" system/fvSolution \
+            w=$2
+            foamDictionary -entry "${w%%=*}" -set "${w#*=}" "$1" \
                 > /dev/null 2>&1 || foamDictionary -entry "${w%%=*}" \
-                -add "${w#*=}" system/fvSolution > /dev/null
+                -add "${w#*=}" "$1" > /dev/null || exit 1
+            shift 2
         done
-        [ -n "$vanLeer" ] && foamDictionary \
-            -entry "interpolationSchemes/interpolate(packing)" \
-            -add "vanLeer phi" system/fvSchemes > /dev/null
         granularDarcyFoam > log.granularDarcyFoam 2>&1
     )
     echo "$name: $(grep -h '^Q  ' "$case/postProcessing/orificeMassFlow/0/steadyFlow.dat" 2>/dev/null)"
@@ -177,7 +169,7 @@ report()
         echo
         echo "Single runs of row 1 (axi wedge, dx 2 mm), each the main tutorial's Allrun with the options shown (\`probes.sh list\`); Q is orificeMassFlow's steady Q at its steady stop, or, for a run with the stop off, the mean Q_i of its last 0.05 s, against Eq. (23) at 12 L/min and Eq. (1) with the top open."
         echo
-        echo "The column pf says how the case solved the pore pressure: \`every step\` with the template's pfFinal of today (tolerance 1e-9), \`frozen\` with the tolerance 1e-3 of before, under which most steps solved nothing (README, \"The pore pressure that was not solved\"); a probe's own -fvSolution entries are in its options."
+        echo "The column pf says how the case solved the pore pressure: \`every step\` with the template's pfFinal of today (tolerance 1e-9), \`frozen\` with the tolerance 1e-3 of before, under which most steps solved nothing (README, \"The pore pressure that was not solved\"); a probe's own -set entries are in its options."
         echo
         echo "| probe | options | what it probes | Q [g/s] | against the model | steady stop | pf |"
         echo "| --- | --- | --- | --- | --- | --- | --- |"

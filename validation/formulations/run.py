@@ -10,6 +10,11 @@ GCI) of tables.md.
     validation/formulations/run.py FORM [POINT ...]   (default: every point)
     validation/formulations/run.py FORM calib B,B,...  the open top of row 1
                                                       at these b (calibration)
+    validation/formulations/run.py FORM rerun          every row of FORM in
+                                                      results.csv again, each
+                                                      with its own b, refine
+                                                      and extra (after a
+                                                      change of the template)
 
 FORM is one of FORMULATIONS below; B_<FORM> in the environment sets the b
 of its predictions (default: its calibrated value, CALIBRATED); EXTRA adds
@@ -119,18 +124,23 @@ KEYS = ["name", "form", "point", "b", "variant", "dx", "refine", "extra", "rc",
         "cells", "steps", "cpu", "wall", "Rep", "inertialShare"]
 
 
-def case_runs(form, point, b):
-    """The three runs of a point: (name, src, allrun args, info, edits)."""
-    src, opts, (variant, dx, refines, mesher) = POINTS[point]
+def case_runs(form, point, b, refines=None, extra=None):
+    """The three runs of a point: (name, src, allrun args, info, edits).
+    refines and extra default to the environment's REFINES and EXTRA, then
+    to the point's (or the formulation's) mesh series and none."""
+    src, opts, (variant, dx, series, mesher) = POINTS[point]
     edits = list(FORMULATIONS[form][1])
     opts = list(opts) + ["-dilatancyCoeffs", "b=%g" % b] \
         + list(FORMULATIONS[form][2] if len(FORMULATIONS[form]) > 2 else [])
     out = []
-    extra = os.environ.get("EXTRA", "").split()
-    if len(FORMULATIONS[form]) > 3 and variant in FORMULATIONS[form][3]:
-        refines = FORMULATIONS[form][3][variant](opts)
-    if os.environ.get("REFINES"):
+    if extra is None:
+        extra = os.environ.get("EXTRA", "").split()
+    if refines is None and os.environ.get("REFINES"):
         refines = [float(v) for v in os.environ["REFINES"].split(",")]
+    if refines is None:
+        refines = series
+        if len(FORMULATIONS[form]) > 3 and variant in FORMULATIONS[form][3]:
+            refines = FORMULATIONS[form][3][variant](opts)
     for rf in refines:
         name = "%s-b%g-%s-r%g" % (form, b, point, rf)
         args = ["-dx", str(dx), "-refine", str(rf)] + extra
@@ -155,6 +165,12 @@ if __name__ == "__main__":
     if len(sys.argv) > 2 and sys.argv[2] == "calib":
         for b in sys.argv[3].split(","):
             jobs += case_runs(form, "row1-open", float(b))
+    elif len(sys.argv) > 2 and sys.argv[2] == "rerun":
+        import csv
+        for r in csv.DictReader(open(os.path.join(here, "results.csv"))):
+            if r["form"] == form:
+                jobs += case_runs(form, r["point"], float(r["b"]),
+                                  [float(r["refine"])], r["extra"].split())
     else:
         b = float(os.environ.get("B_" + form, CALIBRATED[form]))
         for point in sys.argv[2:] or list(POINTS):

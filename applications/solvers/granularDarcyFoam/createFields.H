@@ -216,17 +216,17 @@ const scalar rhieChowCourant
         checkedEntries::nonNegative()
     ).value()
 );
-if (rhieChowCourant > 0 && !projection)
-{
-    FatalIOErrorInFunction(pimple.dict())
-        << "Entry 'rhieChowCourant' = " << rhieChowCourant
-        << " in dictionary " << pimple.dict().name() << " is for"
-        << " pressureCoupling projection, not " << pressureCoupling
-        << ": valid value with " << pressureCoupling << " is 0"
-        << exit(FatalIOError);
-}
 if (rhieChowCourant > 0)
 {
+    if (!projection)
+    {
+        FatalIOErrorInFunction(pimple.dict())
+            << "Entry 'rhieChowCourant' = " << rhieChowCourant
+            << " in dictionary " << pimple.dict().name() << " is for"
+            << " pressureCoupling projection, not " << pressureCoupling
+            << ": valid value with " << pressureCoupling << " is 0"
+            << exit(FatalIOError);
+    }
     Info<< "Rhie-Chow weight of the projection: at least the time step of"
         << " Courant number " << rhieChowCourant << " (rhieChowCourant)"
         << nl;
