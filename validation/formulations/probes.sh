@@ -26,6 +26,10 @@ AN="$B $EA"
 FVS="-set system/fvSolution"
 TIGHT="$FVS solvers/pfFinal/tolerance=1e-12 $FVS solvers/pfFinal/relTol=0 $FVS 'solvers/\"U.*\"/tolerance=1e-12' $FVS 'solvers/\"U.*\"/relTol=1e-8'"
 OLDPF="$FVS solvers/pfFinal/tolerance=1e-3 $FVS solvers/pfFinal/relTol=1e-3"
+# The scheme before the steady state was freed of the time step: the
+# Rhie-Chow weight deltaT/rho (rhieChowCourant 0) and the rate law's
+# linearisation dividing its target (implicitRateForm target)
+OLDDT="$FVS PIMPLE/rhieChowCourant=0 -set constant/granularProperties PailhaPouliquenCoeffs/implicitRateForm=target"
 # name | options of the tutorial's Allrun | what it probes
 PROBES="
 rate-12-r0.125|$Q12 -refine 0.125|default, finer mesh
@@ -121,6 +125,18 @@ phiMin45-12-r0.1009|$Q12 $B,phiMin=0.45 $EA -refine 0.1009|annulus, phiMin 0.45
 darcy-12-r0.4035|$Q12 $AN -gasModel Darcy -refine 0.4035|annulus, Darcy's law
 darcy-12-r0.2018|$Q12 $AN -gasModel Darcy -refine 0.2018|annulus, Darcy's law
 darcy-12-r0.1009|$Q12 $AN -gasModel Darcy -refine 0.1009|annulus, Darcy's law
+steady-co0.2|$Q12|steady state free of the time step (rhieChowCourant 0.2, implicitRateForm lag): maxCo 0.2
+steady-co0.1|$Q12 -maxCo 0.1|the same, maxCo 0.1
+steady-co0.05|$Q12 -maxCo 0.05|the same, maxCo 0.05
+steady-co0.025|$Q12 -maxCo 0.025|the same, maxCo 0.025
+steady-r1-co0.2|$Q12 -refine 1|the same, refine 1 mm, maxCo 0.2
+steady-r1-co0.05|$Q12 -refine 1 -maxCo 0.05|the same, refine 1 mm, maxCo 0.05
+steadyU-co0.2|$Q12 $FVS 'solvers/"U.*"/tolerance=1e-12'|steady state free of the time step, U to relTol 1e-3 in every step (tolerance 1e-12): maxCo 0.2
+steadyU-co0.05|$Q12 -maxCo 0.05 $FVS 'solvers/"U.*"/tolerance=1e-12'|the same, maxCo 0.05
+steadyU-co0.025|$Q12 -maxCo 0.025 $FVS 'solvers/"U.*"/tolerance=1e-12'|the same, maxCo 0.025
+steady-paper-co0.2|$Q12 -model paper|the paper's continuum, steady state free of the time step, maxCo 0.2
+steady-paper-co0.05|$Q12 -model paper -maxCo 0.05|the same, maxCo 0.05
+steady-paper-co0.025|$Q12 -model paper -maxCo 0.025|the same, maxCo 0.025
 "
 
 probe_line() { echo "$PROBES" | grep "^$1|"; }

@@ -58,8 +58,13 @@
         // whatever deltaT < tau_RC.  tau_RC = Co_RC/max(0.5 sum|phi|/V),
         // the step of Courant number Co_RC, within maxDeltaT.  The smooth
         // part of the pressure is projected with deltaT/rho as before.
-        // Not on the non-coupled boundary faces (the orifice's velocity
-        // is zeroGradient there, the walls' flux zero)
+        // On the faces of the patches where the pressure is given (the
+        // orifice, an open top) as on the internal faces: the outflow's
+        // face flux carries the same Rhie-Chow term against the
+        // zero-gradient cell velocity, and with the weight deltaT/rho
+        // there the steady discharge fell with the time step (by 1.6 %
+        // from maxCo 0.2 to 0.025 on the main job's mesh).  Zero on the
+        // other non-coupled patches (the walls' flux is given)
         const scalar maxRate = gMax
         (
             0.5*fvc::surfaceSum(mag(phi.oldTime()))().primitiveField()
@@ -74,11 +79,17 @@
             (
                 "phiMismatch", phi.oldTime() - fvc::flux(U.oldTime())
             );
-            for (auto& pf : phiMismatch.boundaryFieldRef())
+            forAll(phiMismatch.boundaryField(), patchi)
             {
-                if (!pf.coupled())
+                fvsPatchScalarField& pm =
+                    phiMismatch.boundaryFieldRef()[patchi];
+                if
+                (
+                    !pm.coupled()
+                 && !p_rgh.boundaryField()[patchi].fixesValue()
+                )
                 {
-                    pf = 0;
+                    pm = 0;
                 }
             }
             phiHbyA += cRC*phiMismatch;

@@ -46,6 +46,7 @@ Foam::dilatancyModel::dilatancyModel
     relaxationTime_(0),
     poreGasSource_(true),
     implicitRate_(true),
+    implicitTarget_(false),
     permeabilityDilation_(1),
     nonlocalLength_(0),
     tensionViscosity_(0)
@@ -62,6 +63,20 @@ Foam::dilatancyModel::dilatancyModel
         checkedEntries::nonNegative()).value();
     poreGasSource_ = coeffs_.getOrDefault<bool>("poreGasSource", true);
     implicitRate_ = coeffs_.getOrDefault<bool>("implicitRate", true);
+    {
+        const word form
+        (
+            coeffs_.getOrDefault<word>("implicitRateForm", "lag")
+        );
+        if (form != "lag" && form != "target")
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Entry 'implicitRateForm' = " << form << " in dictionary "
+                << coeffs_.name() << " is not a valid choice: valid choices"
+                << " are 2(lag target)" << exit(FatalIOError);
+        }
+        implicitTarget_ = (form == "target");
+    }
     permeabilityDilation_ = checkedEntries::getOrDefault(coeffs_,
         "permeabilityDilation", dimless, 1,
         checkedEntries::range{0, 1, false, false}).value();
@@ -205,10 +220,49 @@ Foam::scalar Foam::dilatancyModel::dilatationRate
     const scalar deltaT
 ) const
 {
+    // (the target form's expression as it was, bit for bit)
     const scalar g = mag(gammaDot);
-    const scalar dt = implicitRate_ ? deltaT : 0;
+    const scalar dt = implicitRate_ && implicitTarget_ ? deltaT : 0;
     return g*tanPsi(phi, I)
        /(1 + dt*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
+}
+
+
+Foam::scalar Foam::dilatancyModel::rateStiffness
+(
+    const scalar gammaDot,
+    const scalar phi,
+    const scalar I
+) const
+{
+    if (!implicitRate_)
+    {
+        return 0;
+    }
+    return mag(gammaDot)*phi*max(dTanPsiDphi(phi, I), scalar(0));
+}
+
+
+void Foam::dilatancyModel::implicitLagWeight
+(
+    scalarField& w,
+    const volScalarField& gammaDot,
+    const volScalarField& phi,
+    const volScalarField& I,
+    const scalar deltaT
+) const
+{
+    if (!implicitRate_ || implicitTarget_)
+    {
+        return;
+    }
+    forAll(w, celli)
+    {
+        w[celli] /=
+            1
+          + w[celli]*deltaT
+           *rateStiffness(gammaDot[celli], phi[celli], I[celli]);
+    }
 }
 
 
@@ -226,7 +280,7 @@ Foam::scalar Foam::dilatancyModel::dDilatationRatedp
         return 0;
     }
     const scalar g = mag(gammaDot);
-    const scalar dt = implicitRate_ ? deltaT : 0;
+    const scalar dt = implicitRate_ && implicitTarget_ ? deltaT : 0;
     return g*dTanPsidI(phi, I)*(-I/(2*p))
        /(1 + dt*g*phi*max(dTanPsiDphi(phi, I), scalar(0)));
 }

@@ -109,10 +109,19 @@ protected:
         //- Is the dilation the source of the pore-pressure equation?
         bool poreGasSource_;
 
-        //- Is the dilation rate linearly implicit in the packing (divided
-        //  by 1 + deltaT |gammaDot| phi dtan(psi)/dphi)? (implicitRate,
-        //  default yes; no only to study the time step's part in it)
+        //- Is the dilation rate linearly implicit in the packing?
+        //  (implicitRate, default yes; no only to study the time step's
+        //  part in it)
         bool implicitRate_;
+
+        //- Where the linearisation enters (implicitRateForm): lag (the
+        //  default) divides the lag's weight w by 1 + w deltaT k, k =
+        //  |gammaDot| phi dtan(psi)/dphi, so that a steady state does not
+        //  depend on deltaT; target divides the target rate by
+        //  1 + deltaT k (the scheme before: its steady state carries a
+        //  relative error of order deltaT k, the Courant number at the
+        //  orifice rim)
+        bool implicitTarget_;
 
         //- Share of the dilation the gas sees (permeabilityDilation; 0
         //  with localPermeability no)
@@ -262,15 +271,41 @@ public:
                 const scalar deltaT
             ) const;
 
-            //- Dilation rate div(u_p) [1/s] over a time step deltaT,
-            //  linearly implicit in phi so that one step cannot carry phi
-            //  past phi_eq: with D phi/Dt = -phi |gammaDot| tan(psi),
-            //  |gammaDot| tan(psi)/(1 + deltaT |gammaDot| phi dtanpsi/dphi)
+            //- Dilation rate div(u_p) [1/s] over a time step deltaT:
+            //  |gammaDot| tan(psi); with implicitRateForm target divided
+            //  by 1 + deltaT k (rateStiffness), so that one step cannot
+            //  carry phi past phi_eq (with lag, the default, the
+            //  linearisation is in implicitLagWeight instead)
             scalar dilatationRate
             (
                 const scalar gammaDot,
                 const scalar phi,
                 const scalar I,
+                const scalar deltaT
+            ) const;
+
+            //- k = |gammaDot| phi max(dtan(psi)/dphi, 0) [1/s], the rate
+            //  at which the dilation rate answers the packing it changes
+            //  (D phi/Dt = -phi div(u_p)); 0 with implicitRate no
+            scalar rateStiffness
+            (
+                const scalar gammaDot,
+                const scalar phi,
+                const scalar I
+            ) const;
+
+            //- The weight of the lagged update D += w' (S - D) linearly
+            //  implicit in the packing: with the target S(phi) and phi
+            //  moved by -deltaT phi (D_new - D), D_new - D = w (S - D -
+            //  deltaT k (D_new - D)), so w' = w/(1 + w deltaT k).  A
+            //  steady state is D = S whatever deltaT.  w itself with
+            //  implicitRate no or implicitRateForm target
+            void implicitLagWeight
+            (
+                scalarField& w,
+                const volScalarField& gammaDot,
+                const volScalarField& phi,
+                const volScalarField& I,
                 const scalar deltaT
             ) const;
 
@@ -325,7 +360,7 @@ public:
             (
                 {
                     "dilatationRelaxationTime", "poreGasSource",
-                    "implicitRate",
+                    "implicitRate", "implicitRateForm",
                     "localPermeability", "permeabilityDilation",
                     "nonlocalLength", "tensionViscosity"
                 }

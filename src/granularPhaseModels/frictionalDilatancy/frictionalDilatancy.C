@@ -171,7 +171,8 @@ void Foam::granularPhaseModels::frictionalDilatancy::correct
     (
         law_->dilatationRate(gammaDot, packing_, In, alpha_, deltaT)
     );
-    const tmp<scalarField> tw(lagWeight(gammaDot, deltaT));
+    tmp<scalarField> tw(lagWeight(gammaDot, deltaT));
+    law_->implicitLagWeight(tw.ref(), gammaDot, packing_, In, deltaT);
     const scalarField& w = tw();
     forAll(S0_, celli)
     {

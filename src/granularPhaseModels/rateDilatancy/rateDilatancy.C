@@ -383,7 +383,10 @@ void Foam::granularPhaseModels::rateDilatancy::correct
     // rho S dx^2/deltaT, so a rate switching from step to step (through
     // p -> I -> phi_eq) feeds back on itself; with tau much shorter than
     // the shear time 1/|gammaDot| the lag leaves the physics, and any
-    // steady state, unchanged
+    // steady state, unchanged.  The linearisation in the packing
+    // (implicitRate) divides the lag's weight (dilatancyModel::
+    // implicitLagWeight), not the target: a steady state is the target
+    // rate whatever deltaT
     const scalar deltaT = mesh_.time().deltaTValue();
     const volScalarField gammaDot(granularViscosityModel::shearRate(U));
     const tmp<volScalarField> tI(rheology_.I(gammaDot, p));
@@ -393,7 +396,8 @@ void Foam::granularPhaseModels::rateDilatancy::correct
     (
         law_->dilatationRate(gammaDot, packing_, tIn(), alpha_, deltaT)
     );
-    const tmp<scalarField> tw(lagWeight(gammaDot, deltaT));
+    tmp<scalarField> tw(lagWeight(gammaDot, deltaT));
+    law_->implicitLagWeight(tw.ref(), gammaDot, packing_, tIn(), deltaT);
     dilatation_.primitiveFieldRef() +=
         tw()*(tS().primitiveField() - dilatation_.primitiveField());
     dilatation_.correctBoundaryConditions();
