@@ -508,27 +508,7 @@ def study(o, src, where, rd):
                                else dxCase)
     for ln in lines:
         print(ln)
-    note = grain_note(main_rows, par["d"])
-    if note:
-        print(note)
     return rows, verdict
-
-
-def grain_note(rows, d):
-    """A note when the finest orifice cells are finer than about a quarter
-    grain (below d/5; d in m): there the dilatant formulations' Q falls
-    again as the cells shrink, while it is flat from d to 0.125 mm = d/4.3
-    for d 538 um (validation/formulations/README.md, "Below a quarter
-    grain")."""
-    hs = [x["refine"] or x["dx"] for x in rows]
-    if not hs or not min(hs) < d*1e3/5:
-        return ""
-    return ("siloMeshStudy: note: the finest orifice cells (%g mm) are finer "
-            "than about a quarter grain (d/5 = %.4g mm), where the dilatant "
-            "formulations' Q falls again as the cells shrink "
-            "(validation/formulations/README.md, \"Below a quarter grain\");"
-            " quote meshes with cells between d and d/4" % (min(hs),
-                                                            d*1e3/5))
 
 
 def summarize(rows, stopWhy, tol, band, ratioTol, dxCase=None):

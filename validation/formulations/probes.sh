@@ -27,9 +27,10 @@ FVS="-set system/fvSolution"
 TIGHT="$FVS solvers/pfFinal/tolerance=1e-12 $FVS solvers/pfFinal/relTol=0 $FVS 'solvers/\"U.*\"/tolerance=1e-12' $FVS 'solvers/\"U.*\"/relTol=1e-8'"
 OLDPF="$FVS solvers/pfFinal/tolerance=1e-3 $FVS solvers/pfFinal/relTol=1e-3"
 # The scheme before the steady state was freed of the time step: the
-# Rhie-Chow weight deltaT/rho (rhieChowCourant 0) and the rate law's
-# linearisation dividing its target (implicitRateForm target)
-OLDDT="$FVS PIMPLE/rhieChowCourant=0 -set constant/granularProperties PailhaPouliquenCoeffs/implicitRateForm=target"
+# Rhie-Chow weight deltaT/rho (rhieChowCourant 0), U's tolerance 1e-5 and
+# the rate law's linearisation dividing its target (implicitRateForm
+# target)
+OLDDT="$FVS PIMPLE/rhieChowCourant=0 $FVS 'solvers/\"U.*\"/tolerance=1e-5' -dilatancyCoeffs implicitRateForm=target"
 # name | options of the tutorial's Allrun | what it probes
 PROBES="
 rate-12-r0.125|$Q12 -refine 0.125|default, finer mesh
@@ -125,18 +126,25 @@ phiMin45-12-r0.1009|$Q12 $B,phiMin=0.45 $EA -refine 0.1009|annulus, phiMin 0.45
 darcy-12-r0.4035|$Q12 $AN -gasModel Darcy -refine 0.4035|annulus, Darcy's law
 darcy-12-r0.2018|$Q12 $AN -gasModel Darcy -refine 0.2018|annulus, Darcy's law
 darcy-12-r0.1009|$Q12 $AN -gasModel Darcy -refine 0.1009|annulus, Darcy's law
-steady-co0.2|$Q12|steady state free of the time step (rhieChowCourant 0.2, implicitRateForm lag): maxCo 0.2
-steady-co0.1|$Q12 -maxCo 0.1|the same, maxCo 0.1
-steady-co0.05|$Q12 -maxCo 0.05|the same, maxCo 0.05
-steady-co0.025|$Q12 -maxCo 0.025|the same, maxCo 0.025
-steady-r1-co0.2|$Q12 -refine 1|the same, refine 1 mm, maxCo 0.2
-steady-r1-co0.05|$Q12 -refine 1 -maxCo 0.05|the same, refine 1 mm, maxCo 0.05
-steadyU-co0.2|$Q12 $FVS 'solvers/"U.*"/tolerance=1e-12'|steady state free of the time step, U to relTol 1e-3 in every step (tolerance 1e-12): maxCo 0.2
-steadyU-co0.05|$Q12 -maxCo 0.05 $FVS 'solvers/"U.*"/tolerance=1e-12'|the same, maxCo 0.05
-steadyU-co0.025|$Q12 -maxCo 0.025 $FVS 'solvers/"U.*"/tolerance=1e-12'|the same, maxCo 0.025
-steady-paper-co0.2|$Q12 -model paper|the paper's continuum, steady state free of the time step, maxCo 0.2
-steady-paper-co0.05|$Q12 -model paper -maxCo 0.05|the same, maxCo 0.05
-steady-paper-co0.025|$Q12 -model paper -maxCo 0.025|the same, maxCo 0.025
+before-co0.2|$Q12 $OLDDT|the scheme before, with today's code: maxCo 0.2
+before-co0.05|$Q12 $OLDDT -maxCo 0.05|the same, maxCo 0.05
+steady-co0.2|$Q12 -dilatancyCoeffs b=0.8 $FVS 'solvers/"U.*"/tolerance=1e-5'|rhieChowCourant 0.2 over the orifice too and implicitRateForm lag, U's tolerance still 1e-5: maxCo 0.2
+steady-co0.1|$Q12 -dilatancyCoeffs b=0.8 -maxCo 0.1 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, maxCo 0.1
+steady-co0.05|$Q12 -dilatancyCoeffs b=0.8 -maxCo 0.05 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, maxCo 0.05
+steady-co0.025|$Q12 -dilatancyCoeffs b=0.8 -maxCo 0.025 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, maxCo 0.025
+steady-r1-co0.2|$Q12 -dilatancyCoeffs b=0.8 -refine 1 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, refine 1 mm, maxCo 0.2
+steady-r1-co0.05|$Q12 -dilatancyCoeffs b=0.8 -refine 1 -maxCo 0.05 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, refine 1 mm, maxCo 0.05
+steadyU-co0.2|$Q12 -dilatancyCoeffs b=0.8 $FVS 'solvers/"U.*"/tolerance=1e-12'|today's template at b 0.8 (U to relTol 1e-3 in every step, tolerance 1e-12; the -set is the template's value): maxCo 0.2
+steadyU-co0.05|$Q12 -dilatancyCoeffs b=0.8 -maxCo 0.05 $FVS 'solvers/"U.*"/tolerance=1e-12'|the same, maxCo 0.05
+steadyU-co0.025|$Q12 -dilatancyCoeffs b=0.8 -maxCo 0.025 $FVS 'solvers/"U.*"/tolerance=1e-12'|the same, maxCo 0.025
+tut-co0.05|$Q12 -maxCo 0.05|the main tutorial as it is (b 0.9, today's template), maxCo 0.05
+tut-co0.025|$Q12 -maxCo 0.025|the same, maxCo 0.025
+steadyU-paper-co0.2|$Q12 -model paper|the paper's continuum, today's template (steady state free of the time step): maxCo 0.2
+steadyU-paper-co0.05|$Q12 -model paper -maxCo 0.05|the same, maxCo 0.05
+steadyU-paper-co0.025|$Q12 -model paper -maxCo 0.025|the same, maxCo 0.025
+steady-paper-co0.2|$Q12 -model paper $FVS 'solvers/"U.*"/tolerance=1e-5'|the paper's continuum, rhieChowCourant 0.2 over the orifice too, U's tolerance still 1e-5: maxCo 0.2
+steady-paper-co0.05|$Q12 -model paper -maxCo 0.05 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, maxCo 0.05
+steady-paper-co0.025|$Q12 -model paper -maxCo 0.025 $FVS 'solvers/"U.*"/tolerance=1e-5'|the same, maxCo 0.025
 "
 
 probe_line() { echo "$PROBES" | grep "^$1|"; }
@@ -187,8 +195,10 @@ report()
         echo
         echo "The column pf says how the case solved the pore pressure: \`every step\` with the template's pfFinal of today (tolerance 1e-9), \`frozen\` with the tolerance 1e-3 of before, under which most steps solved nothing (README, \"The pore pressure that was not solved\"); a probe's own -set entries are in its options."
         echo
-        echo "| probe | options | what it probes | Q [g/s] | against the model | steady stop | pf |"
-        echo "| --- | --- | --- | --- | --- | --- | --- |"
+        echo "The column scheme says whether the case's steady state is free of the time step (\`steady\`: rhieChowCourant 0.2 over the orifice's faces too, U solved to its relTol in every step, the rate law's linearisation in the lag's weight) or is the scheme \`before\`, whose steady Q fell with the time step (README, \"The steady state and the time step\"). The probes run before that change keep their options as they were run, at the default b of then, 0.8; rerun now, they take today's template and b 0.9."
+        echo
+        echo "| probe | options | what it probes | Q [g/s] | against the model | steady stop | pf | scheme |"
+        echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
         echo "$PROBES" | while IFS='|' read -r name opts what
         do
             [ -n "$name" ] || continue
@@ -219,11 +229,26 @@ import re
 fvs = open(f.split("/postProcessing/")[0] + "/system/fvSolution").read()
 m = re.search(r"pfFinal\s*\{[^}]*?tolerance\s+([0-9.e+-]+)", fvs)
 pf = "frozen" if m and float(m.group(1)) >= 1e-4 else "every step"
-print("| %s | `%s` | %s | %.2f | %+.1f %% | %s | %s |"
-      % (name, opts.strip(), what, 1e3*q, 100*(q/ref - 1), stop, pf))
+# the scheme: "steady" when the steady state is free of the time step
+# (rhieChowCourant > 0, which now covers the orifice; U solved to its
+# relTol in every step; the rate law's lag form), else "before"
+case = f.split("/postProcessing/")[0]
+gp = open(case + "/constant/granularProperties").read()
+mu = re.search(r'"U\.\*"\s*\{[^}]*?tolerance\s+([0-9.e+-]+)', fvs)
+mr = re.search(r"rhieChowCourant\s+([0-9.e+-]+)", fvs)
+log = open(case + "/log.granularDarcyFoam").read()
+steady = (mr and float(mr.group(1)) > 0 and mu and float(mu.group(1)) < 1e-8
+          and "implicitRateForm target" not in gp
+          and ("and the pressure-given patches" in log
+               # the steady* probes ran with the orifice's Rhie-Chow term
+               # before the solver's log line said so
+               or name.startswith("steady")))
+print("| %s | `%s` | %s | %.2f | %+.1f %% | %s | %s | %s |"
+      % (name, opts.strip(), what, 1e3*q, 100*(q/ref - 1), stop, pf,
+         "steady" if steady else "before"))
 EOF
             else
-                echo "| $name | \`$opts\` | $what | not run | | | |"
+                echo "| $name | \`$opts\` | $what | not run | | | | |"
             fi
         done
     } > "$here/probes.md"

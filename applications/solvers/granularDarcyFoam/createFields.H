@@ -228,8 +228,8 @@ if (rhieChowCourant > 0)
             << exit(FatalIOError);
     }
     Info<< "Rhie-Chow weight of the projection: at least the time step of"
-        << " Courant number " << rhieChowCourant << " (rhieChowCourant)"
-        << nl;
+        << " Courant number " << rhieChowCourant << " (rhieChowCourant),"
+        << " on the internal faces and the pressure-given patches" << nl;
 }
 
 

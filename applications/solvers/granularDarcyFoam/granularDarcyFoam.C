@@ -83,11 +83,14 @@ Description
                                       transposeStabilisation (default 1),
                                       rhieChowCourant (default 0; > 0, with
                                       projection only: the Rhie-Chow weight
-                                      of the face flux no less than the
-                                      time step of that Courant number (a
-                                      ddtCorr of the projection), so
+                                      of the face flux, on the internal
+                                      faces and those of the patches where
+                                      the pressure is given, no less than
+                                      the time step of that Courant number
+                                      (a ddtCorr of the projection), so
                                       that a steady state does not depend
-                                      on deltaT below it, pEqn.H)
+                                      on deltaT below it, pEqn.H; the
+                                      case template sets 0.2)
     \endplaintable
 
     Word options are Enums (solverOptions.H): a bad value stops with the

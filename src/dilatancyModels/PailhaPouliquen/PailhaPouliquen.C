@@ -49,7 +49,7 @@ Foam::dilatancyModels::PailhaPouliquen::PailhaPouliquen
     ),
     b_
     (
-        checkedEntries::getOrDefault(coeffs_, "b", dimless, 0.8,
+        checkedEntries::getOrDefault(coeffs_, "b", dimless, 0.9,
             {0, 100, false, false}).value()
     ),
     n_

@@ -54,7 +54,7 @@ Usage
     PailhaPouliquenCoeffs
     {
         K           4;      // dilatancy constant
-        b           0.8;    // phi_eq = phib/(1 + b I), calibrated
+        b           0.9;    // phi_eq = phib/(1 + b I), calibrated
         phiMin      0.3;    // floor of phi and phi_eq
         phiMax      0.64;   // ceiling of phi (random close packing)
         tanPsiMax   0.4;    // clip of tan(psi)
@@ -66,7 +66,7 @@ Usage
     \table
         Property  | Description                               | Required | Default
         K         | dilatancy constant, tan(psi) = K (phi - phi_eq) | no | 4
-        b         | slope of phi_eq = phib/(1 + b I)          | no       | 0.8
+        b         | slope of phi_eq = phib/(1 + b I)          | no       | 0.9
         n         | exponent: phi_eq = phib/(1 + (b I)^n), in [0.5, 4] (1: the law of SedFoam; other values only to study where the dilation sits) | no | 1
         phiMin    | floor of phi and phi_eq, in (0, phib]     | no       | 0.3
         phiMax    | ceiling of phi, in [phib, 1)              | no       | max(0.64, phib)
@@ -74,7 +74,8 @@ Usage
         dilatationRelaxationTime | lag of the imposed dilation [s] (numerical: 1 ms leaves Q_i oscillating step to step in most silos, 3 ms does not; validation/dilatancy) | no | 3e-3
         nonlocalLength | length l [m] of the Helmholtz filter I_l - l^2 lap(I_l) = min(I, I_sat) whose I_l the rate law uses (0: the local I); needs the solver Inonlocal in system/fvSolution | no | 0
         poreGasSource | the dilation is the source of the pore-pressure equation (no: only to study its effect) | no | yes
-        implicitRate | the dilation rate is linearly implicit in the packing, divided by 1 + deltaT abs(gammaDot) phi dtan(psi)/dphi (no: explicit, only to study the time step's part in Q; validation/formulations/probes.sh) | no | yes
+        implicitRate | the dilation rate is linearly implicit in the packing it changes, k = abs(gammaDot) phi dtan(psi)/dphi (no: explicit, only to study the time step's part in Q; validation/formulations/probes.sh) | no | yes
+        implicitRateForm | lag: the lagged update D += w (S - D) takes the weight w/(1 + w deltaT k), and a steady state is D = S whatever deltaT; target: the target S is divided by 1 + deltaT k (the scheme before, bit for bit; its steady Q falls with the time step) | no | lag
         localPermeability | the Ergun permeability is that of the local packing (no: of phib; only to study its effect) | no | yes
         permeabilityDilation | share w of the dilation the gas sees: permeability of phib - w (phib - phi), in [0, 1] (a diagnosis, not a literature value) | no | 1
         tensionViscosity | zeta [Pa s]: where the granular pressure is negative the grains separate at the rate alpha (-p)/zeta, imposed implicitly with the pressure (0: off, the continuum carries tension; a probe, validation/dilatancy) | no | 0
@@ -91,11 +92,14 @@ Usage
     Sources: K of order 1-5 (Pailha and Pouliquen 2009 fitted K = 4.09 to
     the dilatancy of glass beads under water); the clip 0.4 is SedFoam's.
     b is the one coefficient calibrated in this project, on one case and on
-    its mesh-converged solution (three meshes down to 0.25 mm; a plateau,
-    since below a quarter grain Q falls again: validation/formulations): 0.8 makes row 1 of Table I of Zhou et al.
-    (2019) (cylinder L 60, bottom disk D 10 mm, d 538 um, top open, no air)
-    discharge at Eq. (1)'s Q0 (+0.1 %; b 0.7 and 0.9 give +4.0 and -2.7 %,
-    the calibrated value is 0.806; SedFoam's default 0.31 gives about +17 %).
+    its mesh- and time-converged solution (refine 0.25 / 0.125 / 0.0625 mm,
+    with the steady state free of the time step: validation/formulations,
+    "The steady state and the time step"): 0.9 makes row 1 of Table I of
+    Zhou et al. (2019) (cylinder L 60, bottom disk D 10 mm, d 538 um, top
+    open, no air) discharge at Eq. (1)'s Q0 (+0.3 %; b 0.8 and 0.95 give
+    +3.1 and -1.0 %, the crossing is 0.91; the 0.8 of before was read off
+    meshes whose fine end the time-step defect had lowered; SedFoam's
+    default 0.31 gives about +17 %).
     Everything else is predicted with it unchanged:
     validation/formulations.
 

@@ -243,6 +243,23 @@ Foam::scalar Foam::dilatancyModel::rateStiffness
 }
 
 
+Foam::scalar Foam::dilatancyModel::implicitLagWeight
+(
+    const scalar w,
+    const scalar gammaDot,
+    const scalar phi,
+    const scalar I,
+    const scalar deltaT
+) const
+{
+    if (!implicitRate_ || implicitTarget_)
+    {
+        return w;
+    }
+    return w/(1 + w*deltaT*rateStiffness(gammaDot, phi, I));
+}
+
+
 void Foam::dilatancyModel::implicitLagWeight
 (
     scalarField& w,
@@ -258,10 +275,10 @@ void Foam::dilatancyModel::implicitLagWeight
     }
     forAll(w, celli)
     {
-        w[celli] /=
-            1
-          + w[celli]*deltaT
-           *rateStiffness(gammaDot[celli], phi[celli], I[celli]);
+        w[celli] = implicitLagWeight
+        (
+            w[celli], gammaDot[celli], phi[celli], I[celli], deltaT
+        );
     }
 }
 

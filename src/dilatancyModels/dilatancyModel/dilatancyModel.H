@@ -300,6 +300,16 @@ public:
             //  deltaT k (D_new - D)), so w' = w/(1 + w deltaT k).  A
             //  steady state is D = S whatever deltaT.  w itself with
             //  implicitRate no or implicitRateForm target
+            scalar implicitLagWeight
+            (
+                const scalar w,
+                const scalar gammaDot,
+                const scalar phi,
+                const scalar I,
+                const scalar deltaT
+            ) const;
+
+            //- implicitLagWeight of every cell, in place
             void implicitLagWeight
             (
                 scalarField& w,

@@ -18,8 +18,10 @@ License
 Description
     Unit tests of libdilatancyModels: the PailhaPouliquen equilibrium
     packing, dilatancy angle and its clip against hand-computed values,
-    the linearly implicit dilation rate, relaxation of phi towards phi_eq
-    without overshoot at any |gammaDot| deltaT, the bounded packing c/alpha,
+    the linearly implicit dilation rate in its two forms (target: monotone
+    relaxation of phi towards phi_eq at any |gammaDot| deltaT; lag, the
+    default: the fixed point is the target rate, monotone up to strain
+    steps of 0.1 and converging beyond), the bounded packing c/alpha,
     the none model, and bad input.
 
 \*---------------------------------------------------------------------------*/
@@ -55,7 +57,8 @@ int main()
             dilatancyModel::New
             (
                 granularDict("dilatancyModel PailhaPouliquen;"
-                    " PailhaPouliquenCoeffs { K 4; b 0.31; phiMin 0.3; }"),
+                    " PailhaPouliquenCoeffs { K 4; b 0.31; phiMin 0.3;"
+                    " implicitRateForm target; }"),
                 phib
             )
         );
@@ -104,6 +107,77 @@ int main()
                 + std::to_string(gdt), monotone, "overshoot");
             close("relaxation reaches phi_eq, gammaDot deltaT "
                 + std::to_string(gdt), phi, 0.6/1.31, 1e-6);
+        }
+    }
+
+    // --- implicitRateForm lag (the default): the target explicit, the
+    // linearisation in the lag's weight w' = w/(1 + w deltaT k) ----------
+    {
+        autoPtr<dilatancyModel> m
+        (
+            dilatancyModel::New
+            (
+                granularDict("dilatancyModel PailhaPouliquen;"
+                    " PailhaPouliquenCoeffs { K 4; b 0.31; phiMin 0.3; }"),
+                phib
+            )
+        );
+        const scalar peq = 0.6/1.31;
+        close("lag: the target is |gammaDot| tan(psi) whatever deltaT",
+            m->dilatationRate(10, 0.5, 1, 0.01), 10*4*(0.5 - peq), 1e-14);
+        close("lag: rateStiffness k = |gammaDot| phi K = 10 x 0.5 x 4",
+            m->rateStiffness(-10, 0.5, 1), 20, 1e-15);
+        close("lag: w' = w/(1 + w deltaT k) = 0.5/(1 + 0.5 x 0.01 x 20)",
+            m->implicitLagWeight(0.5, 10, 0.5, 1, 0.01), 0.5/1.1, 1e-15);
+        {
+            // the fixed point at a held packing (an Eulerian steady state:
+            // advection holds phi): D = the target, not the target over
+            // 1 + deltaT k as the target form has it
+            scalar D = 0;
+            for (int n = 0; n < 2000; ++n)
+            {
+                D += m->implicitLagWeight(0.5, 10, 0.5, 1, 0.01)
+                   *(m->dilatationRate(10, 0.5, 1, 0.01) - D);
+            }
+            close("lag: the fixed point at a held packing is |gammaDot| "
+                "tan(psi)", D, 10*4*(0.5 - peq), 1e-12);
+        }
+        // Relaxation D phi/Dt = -phi D of a sheared cell towards phi_eq
+        // (deltaT 1, w = deltaT/(deltaT + tau)): monotone for strain
+        // increments |gammaDot| deltaT up to 0.1, and converging but
+        // overshooting for 0.5 and 1 (the lag form is stable, not
+        // monotone, beyond the solver's strain steps; the target form
+        // above is monotone at any step, but its fixed point moves)
+        for (const scalar gdt : {0.01, 0.1, 0.5, 1.0})
+        {
+            const scalar w = 1/(1 + m->relaxationTime());
+            scalar phi = 0.6, D = 0, phiLow = 1;
+            bool monotone = true;
+            for (int n = 0; n < 20000; ++n)
+            {
+                D += m->implicitLagWeight(w, gdt, phi, 1, 1)
+                   *(m->dilatationRate(gdt, phi, 1, 1) - D);
+                const scalar phiNew = phi*(1 - D);
+                if (phiNew > phi + 1e-15 || phiNew < peq - 1e-12)
+                {
+                    monotone = false;
+                }
+                phi = phiNew;
+                phiLow = min(phiLow, phi);
+            }
+            if (gdt < 0.2)
+            {
+                check("lag: relaxation monotone to phi_eq, gammaDot deltaT "
+                    + std::to_string(gdt), monotone, "overshoot");
+            }
+            else
+            {
+                check("lag: relaxation stays within 15 % of phi_eq,"
+                    " gammaDot deltaT " + std::to_string(gdt),
+                    phiLow > 0.85*peq, std::to_string(phiLow));
+            }
+            close("lag: relaxation reaches phi_eq, gammaDot deltaT "
+                + std::to_string(gdt), phi, peq, 1e-6);
         }
     }
 

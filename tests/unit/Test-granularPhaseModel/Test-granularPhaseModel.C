@@ -93,10 +93,17 @@ std::string granularBody(const std::string& extra = "")
         " phib 0.6; " + extra;
 }
 
-std::string lawBody(const std::string& extra = "")
+// implicitRateForm target (the scheme before, whose hand values the
+// checks below hold) unless form says lag (the default of the law)
+std::string lawBody
+(
+    const std::string& extra = "",
+    const std::string& form = "target"
+)
 {
     return "dilatancyModel PailhaPouliquen; PailhaPouliquenCoeffs { K 4;"
-        " b 0.7; dilatationRelaxationTime 3e-3; " + extra + " }";
+        " b 0.7; dilatationRelaxationTime 3e-3; implicitRateForm " + form
+      + "; " + extra + " }";
 }
 
 // nLimiterIter 10: the MULES limiter converged (the default 3 left alpha
@@ -577,6 +584,41 @@ void run()
         m->correct(U, p);
         close("shear: after two steps (1 - (1 - w)^2) = 0.4375 of the rate",
             maxRelDiff(S.primitiveField(), 0.4375*Shand), 0, 1e-12);
+
+        // implicitRateForm lag (the law's default): the linearisation in
+        // the packing divides the lag's weight, w' = w/(1 + w dt k), k =
+        // gd phi K, and the target is the explicit rate alpha gd tanPsi,
+        // so that the steady state is the target whatever dt (the target
+        // form's steady state is the target over 1 + dt k = 1.12)
+        {
+            const dictionary dictL(col.dict(lawBody("", "lag")));
+            autoPtr<granularPhaseModel> mL(col.New(alpha, phi, dictL));
+            const scalar k = gd*phib*Kpp;
+            const scalar wL = w/(1 + w*dt*k);
+            scalarField Se(6);
+            forAll(Se, i)
+            {
+                Se[i] = rateByHand(alphaCol[i], gd, phib, p[i])*(1 + dt*k);
+            }
+            mL->correct(U, p);
+            const volScalarField& SL = rate(mL()).dilatation();
+            close("shear, lag: dilation = w/(1 + w dt k) alpha gd tanPsi in "
+                "every cell", maxRelDiff(SL.primitiveField(), wL*Se), 0,
+                1e-12);
+            close("shear, lag: cell 0 by hand, 0.25/1.03 x 50 tanPsi",
+                SL[0], 0.25/1.03*Shand[0]*1.12, 1e-12);
+            mL->correct(U, p);
+            close("shear, lag: after two steps (1 - (1 - w')^2) of the "
+                "target", maxRelDiff(SL.primitiveField(),
+                (1 - sqr(1 - wL))*Se), 0, 1e-12);
+            for (label n = 0; n < 2000; ++n) { mL->correct(U, p); m->correct(U, p); }
+            close("shear, lag: the steady state is the target alpha gd "
+                "tanPsi (2000 steps)", maxRelDiff(SL.primitiveField(), Se),
+                0, 1e-10);
+            close("shear, target: its steady state is the target over "
+                "1 + dt k = 1.12 (2000 steps)",
+                maxRelDiff(S.primitiveField(), Shand), 0, 1e-10);
+        }
         const tmp<volScalarField::Internal> tGas(m->gasSource());
         close("shear: the gas source is the dilation",
             maxRelDiff(tGas().field(), S.primitiveField()), 0, 0);
