@@ -112,7 +112,7 @@ SERIES = {("rate", "row1-3D-12", 0.8): [0.35, 0.5, 0.71],
 # 0.25 / 0.125 / 0.0625 mm (README, "The steady state and the time
 # step"), run with REFINES=0.25,0.125,0.0625; the tutorial's mesh is
 # still refine 0.25 mm, the series' coarsest
-FINE_AXI = {"rate": [0.0625, 0.125, 0.25]}
+FINE_AXI = {"rate": [0.0625, 0.125, 0.25], "gasPhib": [0.0625, 0.125, 0.25]}
 
 
 def on_series(r, form, point):

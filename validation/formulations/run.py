@@ -83,7 +83,7 @@ def rim_cells(opts, k):
 # b of the predictions, from the calibration (post.py prints it); implicit
 # and frictional take the rate law's 0.8: their own open-top series did not
 # converge (implicit b 0.7) or did not finish (frictional)
-CALIBRATED = {"rate": 0.9, "gasPhib": 0.775, "column": 0.92, "implicit": 0.8,
+CALIBRATED = {"rate": 0.9, "gasPhib": 0.8, "column": 0.92, "implicit": 0.8,
               "frictional": 0.8, "fluidity": 0.61, "annulus": 0.29}
 
 # mesh series: (variant, dx, [refine fine..coarse], mesher)
