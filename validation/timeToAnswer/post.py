@@ -99,9 +99,12 @@ if tuts:
               "old = maxCo 0.2, fixed end 0.2 s without steadyStop, PCG/DIC pf 1e-10 relTol 0, "
               "ForchheimerTolerance 1e-6 (minForchheimerIter 2), U PBiCGStab relTol 0. "
               "default = the tutorial as siloCase makes it today (steadyStop 0.5 %, GAMG pf "
-              "relTol 0.2 + pfFinal 1e-3, ForchheimerTolerance 3e-2 on the change of K that the "
-              "new gradient makes, minForchheimerIter 1, U relTol 1e-3, maxCo 0.2; "
-              "boxBottomSlot/3D maxCo 0.5). Targets: Q within 1 %, CPU old/default >= 3.", "",
+              "relTol 0.2 + pfFinal tolerance 1e-9 relTol 0.2, ForchheimerTolerance 3e-2 on the "
+              "change of K that the new gradient makes, minForchheimerIter 1, U relTol 1e-3 "
+              "(tolerance 1e-12), rhieChowCourant 0.2, maxCo 0.2; boxBottomSlot/3D maxCo 0.5); "
+              "both on today's solver and model (b 0.9). The rows marked with a dilatancy "
+              "model are from an earlier study (the solver and template of then). "
+              "Targets: Q within 1 %, CPU old/default >= 3.", "",
               "| tutorial | cells | old: steps, CPU [s], Q [g/s] | default: stop [s], steps, CPU [s], Q [g/s] | CPU old / default | Q default - old |",
               "| --- | --- | --- | --- | --- | --- |"]
     mk = {"axi": "o", "3D": "s"}
