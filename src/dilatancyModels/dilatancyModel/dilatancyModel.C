@@ -269,10 +269,6 @@ void Foam::dilatancyModel::implicitLagWeight
     const scalar deltaT
 ) const
 {
-    if (!implicitRate_ || implicitTarget_)
-    {
-        return;
-    }
     forAll(w, celli)
     {
         w[celli] = implicitLagWeight
