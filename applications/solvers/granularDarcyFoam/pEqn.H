@@ -70,16 +70,8 @@
             0.5*fvc::surfaceSum(mag(phi.oldTime()))().primitiveField()
            /mesh.V().field()
         );
-        // Within 10 steps: at start-up the flow is at rest, tau_RC would
-        // be maxDeltaT far above the first steps, and the carried weight
-        // tipped a case onto the stability guard (validation/formulations
-        // README, annulus); at a steady state with maxCo >= Co_RC/10 the
-        // bound does not bind
-        const scalar tauRC = min
-        (
-            min(rhieChowCourant/max(maxRate, VSMALL), maxDeltaT),
-            10*runTime.deltaTValue()
-        );
+        const scalar tauRC =
+            min(rhieChowCourant/max(maxRate, VSMALL), maxDeltaT);
         const scalar cRC = 1 - runTime.deltaTValue()/tauRC;
         if (cRC > 0)
         {
